@@ -1,0 +1,109 @@
+cmake_minimum_required(VERSION 3.18)
+project(gridnav VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- options -----------------------------------------------------------------------------
+option(GRIDNAV_BUILD_PYTHON "Build the pybind11 extension gridnav._core" OFF)
+option(GRIDNAV_BUILD_TESTS "Build the GoogleTest unit tests (ctest)" ON)
+option(GRIDNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GRIDNAV_CORE_ONLY "Build only gridnav::core (embedded / cross builds: no Eigen, OctoMap, Python)" OFF)
+find_package(octomap QUIET)
+set(_octomap_default OFF)
+if(octomap_FOUND AND NOT GRIDNAV_CORE_ONLY)
+  set(_octomap_default ON)
+endif()
+option(GRIDNAV_WITH_OCTOMAP "Build the OctoMap adapter gridnav::octomap" ${_octomap_default})
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(GRIDNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+
+# ---- gridnav::core: STL (+ Eigen headers) only, no Python, no OctoMap, no exceptions/RTTI ----
+file(GLOB GRIDNAV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/core/*.cpp)
+add_library(gridnav_core STATIC ${GRIDNAV_CORE_SOURCES})
+add_library(gridnav::core ALIAS gridnav_core)
+set_target_properties(gridnav_core PROPERTIES OUTPUT_NAME gridnav_core EXPORT_NAME core)
+target_include_directories(gridnav_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(gridnav_core PUBLIC cxx_std_17)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(gridnav_core PRIVATE -Wall -Wextra -fno-exceptions -fno-rtti)
+endif()
+if(NOT GRIDNAV_CORE_ONLY)
+  find_package(Eigen3 3.3 QUIET NO_MODULE)
+  if(TARGET Eigen3::Eigen)
+    target_link_libraries(gridnav_core PUBLIC Eigen3::Eigen)
+    target_compile_definitions(gridnav_core PUBLIC GRIDNAV_HAS_EIGEN=1)
+  endif()
+endif()
+
+# ---- gridnav::octomap: OcTree -> Grid adapter -------------------------------------------
+if(GRIDNAV_WITH_OCTOMAP)
+  find_package(octomap REQUIRED)
+  file(GLOB GRIDNAV_OCTOMAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/octomap/*.cpp)
+  if(GRIDNAV_OCTOMAP_SOURCES)
+    add_library(gridnav_octomap STATIC ${GRIDNAV_OCTOMAP_SOURCES})
+    add_library(gridnav::octomap ALIAS gridnav_octomap)
+    set_target_properties(gridnav_octomap PROPERTIES EXPORT_NAME octomap)
+    target_include_directories(gridnav_octomap PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+    target_link_libraries(gridnav_octomap PUBLIC gridnav_core ${OCTOMAP_LIBRARIES})
+    target_compile_definitions(gridnav_octomap PUBLIC GRIDNAV_HAS_OCTOMAP=1)
+  endif()
+endif()
+
+# ---- Python extension gridnav._core -------------------------------------------------------
+if(GRIDNAV_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB GRIDNAV_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/python/*.cpp)
+  pybind11_add_module(_core MODULE ${GRIDNAV_PY_SOURCES})
+  target_link_libraries(_core PRIVATE gridnav_core)
+  if(TARGET gridnav_octomap)
+    target_link_libraries(_core PRIVATE gridnav_octomap)
+  endif()
+  install(TARGETS _core LIBRARY DESTINATION gridnav COMPONENT python)
+  # The shipped maps travel with the package (gridnav.data.maps_dir()), so installed users have them.
+  install(DIRECTORY maps/ DESTINATION gridnav/maps COMPONENT python)
+endif()
+
+# ---- tests --------------------------------------------------------------------------------
+if(GRIDNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+
+# ---- install + export (C++ users: find_package(gridnav)) ------------------------------------
+if(NOT SKBUILD)
+  include(CMakePackageConfigHelpers)
+  set(_targets gridnav_core)
+  if(TARGET gridnav_octomap)
+    list(APPEND _targets gridnav_octomap)
+  endif()
+  install(TARGETS ${_targets} EXPORT gridnavTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/gridnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(TARGET gridnav_octomap)
+    install(DIRECTORY cpp/octomap/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gridnav FILES_MATCHING PATTERN "*.hpp")
+  endif()
+  install(EXPORT gridnavTargets NAMESPACE gridnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
+  configure_package_config_file(cmake/gridnavConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gridnavConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
+endif()

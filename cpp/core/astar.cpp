@@ -1,0 +1,440 @@
+// Grid A*: one loop (AStarPlanner::run) templated on heuristic, weight and penalty policies.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "gridnav/search.hpp"
+
+namespace gridnav {
+namespace {
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+// Liang-Barsky: does the segment p0->p1 meet the axis-aligned box [x0,x1]x[y0,y1]?
+bool segment_meets_box(double px0, double py0, double px1, double py1, double bx0, double by0, double bx1,
+                       double by1) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = px1 - px0, dy = py1 - py0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {px0 - bx0, bx1 - px0, py0 - by0, by1 - py0};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+    } else {
+      const double r = q[i] / p[i];
+      if (p[i] < 0.0) {
+        if (r > t1) return false;
+        if (r > t0) t0 = r;
+      } else {
+        if (r < t0) return false;
+        if (r < t1) t1 = r;
+      }
+    }
+  }
+  return t0 <= t1;
+}
+
+struct ZeroH {
+  double operator()(int, int) const { return 0.0; }
+};
+struct ManhattanH {
+  int gx, gy;
+  double operator()(int x, int y) const { return std::abs(x - gx) + std::abs(y - gy); }
+};
+struct OctileH {
+  int gx, gy;
+  double operator()(int x, int y) const {
+    const int dx = std::abs(x - gx), dy = std::abs(y - gy);
+    return dx > dy ? dx + (kSqrt2 - 1.0) * dy : dy + (kSqrt2 - 1.0) * dx;
+  }
+};
+struct EuclideanH {
+  int gx, gy;
+  double operator()(int x, int y) const {
+    const double dx = x - gx, dy = y - gy;
+    return std::sqrt(dx * dx + dy * dy);
+  }
+};
+struct ChebyshevH {
+  int gx, gy;
+  double operator()(int x, int y) const { return std::max(std::abs(x - gx), std::abs(y - gy)); }
+};
+
+struct ConstW {
+  double w;
+  double operator()(int, int) const { return w; }
+};
+// L(d) = 1 + beta * ln(1 + d / D) on one axis, tabulated per |d| once per query.
+struct TableW {
+  const double* table;
+  int goal;
+  bool use_x;
+  double operator()(int x, int y) const { return table[std::abs((use_x ? x : y) - goal)]; }
+};
+
+struct NoPenalty {
+  double operator()(int, int) const { return 0.0; }
+};
+struct MaskPenalty {
+  const std::uint8_t* mask;
+  int width;
+  double sigma;
+  double operator()(int x, int y) const {
+    return mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)] ? sigma
+                                                                                                               : 0.0;
+  }
+};
+
+// Max-heap order (std::push_heap): true when a has LOWER priority than b. Ties on f go to larger g.
+struct HeapLess {
+  bool operator()(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+}  // namespace
+
+std::vector<Cell2> swept_cells(int dx, int dy, bool closed) {
+  std::vector<Cell2> out;
+  const double ax = 0.5, ay = 0.5, bx = dx + 0.5, by = dy + 0.5;
+  const double eps = closed ? 1e-9 : -1e-9;  // grow the box to count touching, shrink it to exclude it
+  for (int y = std::min(0, dy) - 1; y <= std::max(0, dy) + 1; ++y) {
+    for (int x = std::min(0, dx) - 1; x <= std::max(0, dx) + 1; ++x) {
+      if (x == 0 && y == 0) continue;
+      if (segment_meets_box(ax, ay, bx, by, x - eps, y - eps, x + 1 + eps, y + 1 + eps)) out.push_back({x, y});
+    }
+  }
+  // The target must always be present (and last, so a blocked target fails the check early enough).
+  auto it = std::find(out.begin(), out.end(), Cell2{dx, dy});
+  if (it == out.end()) out.push_back({dx, dy});
+  return out;
+}
+
+Status Neighborhood::make(int size, bool corner_cutting, Neighborhood& out) {
+  if (size != 4 && size != 8 && size != 16 && size != 24) return Status::InvalidArgument;
+  Neighborhood n;
+  n.corner_cutting_ = corner_cutting;
+  n.radius_ = size <= 8 ? 1 : 2;
+  const int r = n.radius_;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const int adx = std::abs(dx), ady = std::abs(dy);
+      bool keep = false;
+      if (size == 4) keep = adx + ady == 1;
+      if (size == 8) keep = true;
+      if (size == 16) keep = std::max(adx, ady) == 1 || (adx + ady == 3);  // 8 + knight moves
+      if (size == 24) keep = true;
+      if (!keep) continue;
+      Move m;
+      m.dx = static_cast<std::int8_t>(dx);
+      m.dy = static_cast<std::int8_t>(dy);
+      m.cost = std::sqrt(static_cast<double>(dx * dx + dy * dy));
+      m.swept = swept_cells(dx, dy, !corner_cutting);
+      n.moves_.push_back(m);
+    }
+  }
+  out = n;
+  return Status::Success;
+}
+
+Status SearchParams::validate() const {
+  if (neighborhood != 4 && neighborhood != 8 && neighborhood != 16 && neighborhood != 24)
+    return Status::InvalidArgument;
+  if (!std::isfinite(weight) || weight < 0.0) return Status::InvalidArgument;
+  if (!std::isfinite(beta) || beta < 0.0) return Status::InvalidArgument;
+  if (!std::isfinite(node_penalty) || node_penalty < 0.0) return Status::InvalidArgument;
+  if (!std::isfinite(time_limit_s) || time_limit_s < 0.0) return Status::InvalidArgument;
+  if (static_cast<int>(heuristic) > static_cast<int>(HeuristicKind::Chebyshev)) return Status::InvalidArgument;
+  if (static_cast<int>(weight_mode) > static_cast<int>(WeightMode::DynamicX)) return Status::InvalidArgument;
+  return Status::Success;
+}
+
+AStarPlanner::AStarPlanner(const SearchParams& params) {
+  if (set_params(params) != Status::Success) {
+    params_ = params;
+    params_status_ = Status::InvalidArgument;
+  }
+}
+
+Status AStarPlanner::set_params(const SearchParams& params) {
+  if (params.validate() != Status::Success) return Status::InvalidArgument;
+  Neighborhood n;
+  if (Neighborhood::make(params.neighborhood, params.corner_cutting, n) != Status::Success)
+    return Status::InvalidArgument;
+  params_ = params;
+  params_status_ = Status::Success;
+  nbh_ = n;
+  cached_revision_ = 0;  // offsets depend on the neighbourhood radius: rebuild on next plan
+  return Status::Success;
+}
+
+std::size_t AStarPlanner::state_bytes() const {
+  return nodes_.capacity() * sizeof(NodeState) + blocked_.capacity() + heap_.capacity() * sizeof(HeapEntry);
+}
+
+void AStarPlanner::prepare(const Grid& grid) {
+  const int pad = nbh_.radius();
+  const int pw = grid.width() + 2 * pad, ph = grid.height() + 2 * pad;
+  const bool same_shape = pw == pw_ && ph == ph_ && pad == pad_;
+  if (same_shape && cached_revision_ == grid.revision() && cached_unknown_free_ == params_.unknown_is_free) return;
+  pw_ = pw;
+  ph_ = ph;
+  pad_ = pad;
+  const std::size_t n = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
+  blocked_.assign(n, 1);
+  const std::uint8_t* src = grid.data();
+  const bool unk_free = params_.unknown_is_free;
+  for (int y = 0; y < grid.height(); ++y) {
+    std::uint8_t* row = blocked_.data() + static_cast<std::size_t>(y + pad) * pw + pad;
+    const std::uint8_t* srow = src + static_cast<std::size_t>(y) * grid.width();
+    for (int x = 0; x < grid.width(); ++x) {
+      const std::uint8_t v = srow[x];
+      row[x] = (v == kFree || (unk_free && v == kUnknown)) ? 0 : 1;
+    }
+  }
+  if (!same_shape) {
+    // Node state survives revisions of the same shape (stamps keep it valid); reallocate on shape change.
+    nodes_.assign(n, NodeState{0.0, 0u, 0u, {0, 0, 0}});
+    search_ = 0;
+  }
+  move_off_.clear();
+  move_cost_.clear();
+  swept_begin_.clear();
+  swept_off_.clear();
+  for (const Move& m : nbh_.moves()) {
+    move_off_.push_back(static_cast<std::int64_t>(m.dy) * pw + m.dx);
+    move_cost_.push_back(m.cost);
+    swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
+    for (const Cell2& c : m.swept) swept_off_.push_back(static_cast<std::int64_t>(c.y) * pw + c.x);
+  }
+  swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
+  cached_revision_ = grid.revision();
+  cached_unknown_free_ = unk_free;
+}
+
+PlanResult AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, const std::uint8_t* penalty_mask) {
+  PlanResult r;
+  plan(grid, start, goal, r, penalty_mask);
+  return r;
+}
+
+namespace {
+void fail(PlanResult& out, Status s, const char* fmt, int a, int b, int c, int d) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  out.status = s;
+  out.message = buf;
+}
+
+bool check_endpoint(const Grid& grid, Cell2 c, bool unknown_free, PlanResult& out, Status s, const char* what) {
+  char fmt[160];
+  if (!grid.in_bounds(c.x, c.y)) {
+    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is outside the %%d x %%d grid", what);
+    fail(out, s, fmt, c.x, c.y, grid.width(), grid.height());
+    return false;
+  }
+  if (!grid.is_free(c.x, c.y, unknown_free)) {
+    const bool unk = grid.at(c.x, c.y) == kUnknown;
+    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is on %s cell%%.0d%%.0d", what, unk ? "an unknown" : "a blocked");
+    fail(out, s, fmt, c.x, c.y, 0, 0);
+    return false;
+  }
+  return true;
+}
+}  // namespace
+
+void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out,
+                        const std::uint8_t* penalty_mask) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.path.clear();
+  out.waypoints.clear();
+  out.cost = 0.0;
+  out.expansions = 0;
+  out.metrics = PathMetrics{};
+  out.message.clear();
+  out.status = Status::NoPath;
+  auto finish = [&]() {
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (params_status_ != Status::Success) {
+    out.status = Status::InvalidArgument;
+    out.message = "invalid search parameters";
+    return finish();
+  }
+  if (grid.empty()) {
+    fail(out, Status::InvalidStart, "the grid is empty (%d x %d)%.0d%.0d", grid.width(), grid.height(), 0, 0);
+    return finish();
+  }
+  if (!check_endpoint(grid, start, params_.unknown_is_free, out, Status::InvalidStart, "start")) return finish();
+  if (!check_endpoint(grid, goal, params_.unknown_is_free, out, Status::InvalidGoal, "goal")) return finish();
+
+  prepare(grid);
+  HeuristicKind hk = params_.heuristic;
+  if (hk == HeuristicKind::Auto) {
+    hk = nbh_.size() == 4 ? HeuristicKind::Manhattan
+                          : (nbh_.size() == 8 ? HeuristicKind::Octile : HeuristicKind::Euclidean);
+  }
+  const int gx = goal.x, gy = goal.y;
+  // Weight policy (L(d) tables are small: one entry per column or row distance).
+  std::vector<double> table;
+  bool tabulated = false;
+  TableW tw{nullptr, 0, true};
+  if (params_.weight_mode == WeightMode::DynamicX) {
+    int dx_total = std::abs(start.x - goal.x);
+    bool use_x = true;
+    if (dx_total == 0 && params_.dx_zero == DxZeroRule::UseDy) {
+      dx_total = std::abs(start.y - goal.y);
+      use_x = false;
+    }
+    if (dx_total > 0) {
+      const int extent = use_x ? grid.width() : grid.height();
+      table.resize(static_cast<std::size_t>(extent) + 1);
+      for (int d = 0; d <= extent; ++d) table[d] = 1.0 + params_.beta * std::log(1.0 + double(d) / dx_total);
+      tw = TableW{table.data(), use_x ? goal.x : goal.y, use_x};
+      tabulated = true;
+    }
+  }
+  const ConstW cw{params_.weight_mode == WeightMode::DynamicX ? 1.0 : params_.weight};
+  const bool penal = penalty_mask != nullptr && params_.node_penalty > 0.0;
+  const MaskPenalty mp{penalty_mask, grid.width(), params_.node_penalty};
+
+  // Dispatch: heuristic x weight x penalty. Each combination is one instantiation of run().
+  auto with_h = [&](const auto& h) {
+    auto with_w = [&](const auto& w) {
+      if (penal)
+        run(grid, start, goal, out, h, w, mp);
+      else
+        run(grid, start, goal, out, h, w, NoPenalty{});
+    };
+    if (tabulated)
+      with_w(tw);
+    else
+      with_w(cw);
+  };
+  switch (hk) {
+    case HeuristicKind::Zero: with_h(ZeroH{}); break;
+    case HeuristicKind::Manhattan: with_h(ManhattanH{gx, gy}); break;
+    case HeuristicKind::Octile: with_h(OctileH{gx, gy}); break;
+    case HeuristicKind::Euclidean: with_h(EuclideanH{gx, gy}); break;
+    default: with_h(ChebyshevH{gx, gy}); break;
+  }
+  if (out.status == Status::Success) out.metrics = path_metrics(out.path);
+  finish();
+}
+
+template <class H, class W, class P>
+void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w,
+                       const P& pen) {
+  // 1. New search number: stamps from earlier searches read as "unvisited".
+  if (search_ >= (std::numeric_limits<std::uint32_t>::max() - 3u) / 2u) {
+    for (NodeState& n : nodes_) n.stamp = 0;
+    search_ = 0;
+  }
+  ++search_;
+  const std::uint32_t open_stamp = 2u * search_, closed_stamp = 2u * search_ + 1u;
+  const int pad = pad_;
+  const std::int64_t pw = pw_;
+  auto pidx = [&](int x, int y) { return static_cast<std::uint32_t>((y + pad) * pw + (x + pad)); };
+  const std::uint32_t s = pidx(start.x, start.y), gidx = pidx(goal.x, goal.y);
+  const std::uint8_t* blocked = blocked_.data();
+  NodeState* nodes = nodes_.data();
+  const std::int64_t* moff = move_off_.data();
+  const double* mcost = move_cost_.data();
+  const std::uint32_t* sb = swept_begin_.data();
+  const std::int64_t* soff = swept_off_.data();
+  const int nm = static_cast<int>(move_off_.size());
+  const std::uint64_t max_exp = params_.max_expansions;
+  const double tlimit = params_.time_limit_s;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  heap_.clear();
+  nodes[s].g = 0.0;
+  nodes[s].stamp = open_stamp;
+  nodes[s].parent = 0xff;
+  heap_.push_back({w(start.x, start.y) * h(start.x, start.y), 0.0, s});
+  std::uint64_t expansions = 0;
+  bool reached = false;
+  // 2. Pop the best entry; skip stale duplicates (lazy deletion) and closed nodes.
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), HeapLess{});
+    const HeapEntry e = heap_.back();
+    heap_.pop_back();
+    NodeState& cur = nodes[e.index];
+    if (cur.stamp == closed_stamp || e.g > cur.g) continue;
+    cur.stamp = closed_stamp;
+    if (e.index == gidx) {
+      reached = true;
+      break;
+    }
+    // 3. Budget checks (the clock only every 1024 expansions).
+    if (max_exp != 0 && expansions >= max_exp) {
+      out.status = Status::BudgetExceeded;
+      break;
+    }
+    if (tlimit > 0.0 && (expansions & 1023u) == 1023u &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit) {
+      out.status = Status::BudgetExceeded;
+      break;
+    }
+    ++expansions;
+    const int py = static_cast<int>(e.index / pw), px = static_cast<int>(e.index - py * pw);
+    const int cx = px - pad, cy = py - pad;
+    const double g = cur.g;
+    // 4. Relax every legal move: all swept cells (target included) must be free.
+    for (int m = 0; m < nm; ++m) {
+      bool legal = true;
+      for (std::uint32_t k = sb[m]; k < sb[m + 1]; ++k) {
+        if (blocked[e.index + soff[k]]) {
+          legal = false;
+          break;
+        }
+      }
+      if (!legal) continue;
+      const std::uint32_t q = static_cast<std::uint32_t>(e.index + moff[m]);
+      NodeState& nq = nodes[q];
+      if (nq.stamp == closed_stamp) continue;
+      const double ng = g + mcost[m];
+      if (nq.stamp == open_stamp && ng >= nq.g) continue;
+      nq.g = ng;
+      nq.stamp = open_stamp;
+      nq.parent = static_cast<std::uint8_t>(m);
+      const int qx = cx + nbh_.moves()[m].dx, qy = cy + nbh_.moves()[m].dy;
+      heap_.push_back({ng + w(qx, qy) * h(qx, qy) + pen(qx, qy), ng, q});
+      std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
+    }
+  }
+  out.expansions = expansions;
+  if (!reached) {
+    if (out.status != Status::BudgetExceeded) out.status = Status::NoPath;
+    char buf[200];
+    if (out.status == Status::NoPath)
+      std::snprintf(buf, sizeof buf, "no path from (%d, %d) to (%d, %d): the goal is not reachable (%llu nodes expanded)",
+                    start.x, start.y, goal.x, goal.y, static_cast<unsigned long long>(expansions));
+    else
+      std::snprintf(buf, sizeof buf, "search budget exceeded after %llu expansions",
+                    static_cast<unsigned long long>(expansions));
+    out.message = buf;
+    return;
+  }
+  // 5. Walk parents back from the goal.
+  out.status = Status::Success;
+  out.cost = nodes[gidx].g;
+  std::uint32_t q = gidx;
+  while (q != s) {
+    const int py = static_cast<int>(q / pw), px = static_cast<int>(q - py * pw);
+    out.path.push_back({px - pad, py - pad});
+    q = static_cast<std::uint32_t>(q - moff[nodes[q].parent]);
+  }
+  out.path.push_back(start);
+  std::reverse(out.path.begin(), out.path.end());
+}
+
+PlanResult astar(const Grid& grid, Cell2 start, Cell2 goal, const SearchParams& params) {
+  AStarPlanner p(params);
+  return p.plan(grid, start, goal);
+}
+
+}  // namespace gridnav

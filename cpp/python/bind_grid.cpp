@@ -1,0 +1,252 @@
+// Bindings for include/gridnav/grid.hpp and status.hpp.
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "bindings.hpp"
+#include "gridnav/status.hpp"
+
+namespace gridnav_py {
+using namespace gridnav;
+
+py::array_t<std::int64_t> cells_to_array(const std::vector<Cell2>& path) {
+  py::array_t<std::int64_t> a({static_cast<py::ssize_t>(path.size()), static_cast<py::ssize_t>(2)});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    r(i, 0) = path[i].x;
+    r(i, 1) = path[i].y;
+  }
+  return a;
+}
+
+py::array_t<double> points_to_array(const std::vector<Point2>& pts) {
+  py::array_t<double> a({static_cast<py::ssize_t>(pts.size()), static_cast<py::ssize_t>(2)});
+  auto r = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    r(i, 0) = pts[i].x;
+    r(i, 1) = pts[i].y;
+  }
+  return a;
+}
+
+namespace {
+
+// Converts any 2-D numeric/bool array to a C-contiguous bool mask (nonzero = true), without modifying it.
+py::array_t<bool, py::array::c_style> as_mask(const py::handle& obj, const char* name) {
+  py::module_ np = py::module_::import("numpy");
+  py::array a = py::array::ensure(obj);
+  if (!a) throw py::type_error(std::string(name) + " must be a 2-D numpy array, got " + std::string(py::str(py::type::of(obj).attr("__name__"))));
+  const char kind = a.dtype().kind();
+  if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f')
+    throw py::type_error(std::string(name) + " must have a bool, integer or float dtype, got " + std::string(py::str(a.dtype())));
+  if (a.ndim() != 2)
+    throw py::value_error(std::string(name) + " must be 2-D (indexed [y, x]), got " + std::to_string(a.ndim()) + "-D with shape " + std::string(py::str(py::tuple(a.attr("shape")))));
+  if (a.shape(0) == 0 || a.shape(1) == 0)
+    throw py::value_error(std::string(name) + " is empty: shape " + std::string(py::str(py::tuple(a.attr("shape")))));
+  if (kind == 'f' && py::cast<bool>(np.attr("isnan")(a).attr("any")()))
+    throw py::value_error(std::string(name) + " contains NaN");
+  if (kind == 'b') return py::array_t<bool, py::array::c_style>::ensure(a);
+  return py::array_t<bool, py::array::c_style>::ensure(np.attr("not_equal")(a, 0));
+}
+
+std::pair<double, double> as_pair(const py::handle& obj, const char* name) {
+  if (py::isinstance<py::str>(obj)) throw py::type_error(std::string(name) + " must be a pair of numbers, got a str");
+  if (!py::isinstance<py::sequence>(obj))
+    throw py::type_error(std::string(name) + " must be a pair of numbers, got " + std::string(py::repr(obj)));
+  py::sequence seq = py::reinterpret_borrow<py::sequence>(obj);
+  if (seq.size() != 2) throw py::value_error(std::string(name) + " must have 2 elements, got " + std::string(py::repr(obj)));
+  double v[2];
+  for (int i = 0; i < 2; ++i) {
+    py::object e = seq[i];
+    if (py::isinstance<py::bool_>(e) || !(py::isinstance<py::int_>(e) || py::isinstance<py::float_>(e) || py::hasattr(e, "__float__")))
+      throw py::type_error(std::string(name) + " must be a pair of numbers, got " + std::string(py::repr(obj)));
+    v[i] = py::cast<double>(e.attr("__float__")());
+    if (!std::isfinite(v[i])) throw py::value_error(std::string(name) + " must be finite, got " + std::string(py::repr(obj)));
+  }
+  return {v[0], v[1]};
+}
+
+double as_finite(double v, const char* name, bool positive) {
+  if (!std::isfinite(v) || (positive && !(v > 0.0)))
+    throw py::value_error(std::string(name) + (positive ? " must be a positive finite number, got " : " must be finite, got ") +
+                          std::string(py::repr(py::float_(v))));
+  return v;
+}
+
+Grid make_grid(const py::object& occupied, double resolution, const py::object& origin, double yaw,
+               const py::object& unknown) {
+  as_finite(resolution, "resolution", true);
+  as_finite(yaw, "origin_yaw", false);
+  auto o = as_pair(origin, "origin");
+  auto occ = as_mask(occupied, "occupied");
+  const int h = static_cast<int>(occ.shape(0)), w = static_cast<int>(occ.shape(1));
+  if (occ.shape(0) > std::numeric_limits<int>::max() / 2 || occ.shape(1) > std::numeric_limits<int>::max() / 2)
+    throw py::value_error("occupied is too large");
+  Grid g(w, h, resolution, Point2{o.first, o.second}, yaw, kFree);
+  std::uint8_t* cells = g.mutable_data();
+  const bool* src = occ.data();
+  const std::size_t n = g.size();
+  for (std::size_t i = 0; i < n; ++i) cells[i] = src[i] ? kOccupied : kFree;
+  if (!unknown.is_none()) {
+    auto unk = as_mask(unknown, "unknown");
+    if (unk.shape(0) != h || unk.shape(1) != w)
+      throw py::value_error("unknown must have the shape of occupied " + std::string(py::str(py::tuple(occ.attr("shape")))) +
+                            ", got " + std::string(py::str(py::tuple(unk.attr("shape")))));
+    const bool* u = unk.data();
+    for (std::size_t i = 0; i < n; ++i)
+      if (u[i] && cells[i] == kFree) cells[i] = kUnknown;
+  }
+  g.touch();
+  return g;
+}
+
+py::array_t<bool> mask_of(const Grid& g, std::uint8_t value) {
+  py::array_t<bool> a({static_cast<py::ssize_t>(g.height()), static_cast<py::ssize_t>(g.width())});
+  bool* dst = a.mutable_data();
+  const std::uint8_t* src = g.data();
+  for (std::size_t i = 0; i < g.size(); ++i) dst[i] = src[i] == value;
+  return a;
+}
+
+int as_index(const py::handle& v, const char* name) {
+  if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
+    throw py::type_error(std::string(name) + " must be an integer cell index, got " + std::string(py::repr(v)));
+  const long long x = py::cast<long long>(v.attr("__index__")());
+  if (x < std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
+  if (x > std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
+  return static_cast<int>(x);
+}
+
+}  // namespace
+
+void bind_status(py::module_& m) {
+  py::enum_<Status>(m, "Status", "Outcome of a planning query (as OMPL's PlannerStatus).")
+      .value("SUCCESS", Status::Success)
+      .value("NO_PATH", Status::NoPath)
+      .value("INVALID_START", Status::InvalidStart)
+      .value("INVALID_GOAL", Status::InvalidGoal)
+      .value("BUDGET_EXCEEDED", Status::BudgetExceeded)
+      .value("INVALID_ARGUMENT", Status::InvalidArgument)
+      .value("PARSE_ERROR", Status::ParseError);
+  m.attr("FREE") = static_cast<int>(kFree);
+  m.attr("OCCUPIED") = static_cast<int>(kOccupied);
+  m.attr("UNKNOWN") = static_cast<int>(kUnknown);
+}
+
+void bind_grid(py::module_& m) {
+  py::class_<Grid>(m, "Grid",
+                   "2-D occupancy grid. `occupied` is indexed [y, x] (nonzero = blocked); the centre of cell (x, y)\n"
+                   "is origin + R(origin_yaw) @ ((x + 0.5) * resolution, (y + 0.5) * resolution), metres.\n"
+                   "`unknown` (optional mask) marks unobserved cells, which planners treat as blocked unless asked.")
+      .def(py::init(&make_grid), py::arg("occupied"), py::arg("resolution") = 1.0,
+           py::arg("origin") = py::make_tuple(0.0, 0.0), py::arg("origin_yaw") = 0.0, py::arg("unknown") = py::none())
+      .def_property_readonly("width", &Grid::width, "number of columns (x)")
+      .def_property_readonly("height", &Grid::height, "number of rows (y)")
+      .def_property_readonly("shape", [](const Grid& g) { return py::make_tuple(g.height(), g.width()); },
+                             "(height, width), as numpy")
+      .def_property_readonly("resolution", &Grid::resolution, "metres per cell")
+      .def_property_readonly("origin", [](const Grid& g) { return py::make_tuple(g.origin().x, g.origin().y); },
+                             "world position (m) of cell (0, 0)'s outer corner")
+      .def_property_readonly("origin_yaw", &Grid::origin_yaw, "rotation of the grid in the world, radians")
+      .def_property_readonly("occupied", [](const Grid& g) { return mask_of(g, kOccupied); },
+                             "bool array [y, x]: blocked cells (a copy)")
+      .def_property_readonly("unknown", [](const Grid& g) { return mask_of(g, kUnknown); },
+                             "bool array [y, x]: unknown cells (a copy)")
+      .def_property_readonly("free", [](const Grid& g) { return mask_of(g, kFree); }, "bool array [y, x]: free cells")
+      .def_property_readonly(
+          "cells",
+          [](py::object self) {
+            const Grid& g = py::cast<const Grid&>(self);
+            py::array_t<std::uint8_t> a({static_cast<py::ssize_t>(g.height()), static_cast<py::ssize_t>(g.width())},
+                                        {static_cast<py::ssize_t>(g.width()), static_cast<py::ssize_t>(1)}, g.data(),
+                                        self);
+            py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+            return a;
+          },
+          "read-only uint8 view [y, x]: 0 free, 1 occupied, 2 unknown (no copy)")
+      .def("is_free",
+           [](const Grid& g, const py::object& x, const py::object& y, bool unknown_is_free) {
+             return g.is_free(as_index(x, "x"), as_index(y, "y"), unknown_is_free);
+           },
+           py::arg("x"), py::arg("y"), py::arg("unknown_is_free") = false,
+           "True when cell (x, y) is inside the grid and free")
+      .def("in_bounds",
+           [](const Grid& g, const py::object& x, const py::object& y) { return g.in_bounds(as_index(x, "x"), as_index(y, "y")); },
+           py::arg("x"), py::arg("y"))
+      .def("cell_to_world",
+           [](const Grid& g, double x, double y) {
+             as_finite(x, "x", false);
+             as_finite(y, "y", false);
+             Point2 p = g.cell_to_world(x, y);
+             return py::make_tuple(p.x, p.y);
+           },
+           py::arg("x"), py::arg("y"), "world coordinates (m) of the centre of cell (x, y)")
+      .def("world_to_cell",
+           [](const Grid& g, double x, double y) {
+             as_finite(x, "x", false);
+             as_finite(y, "y", false);
+             Cell2 c = g.world_to_cell({x, y});
+             return py::make_tuple(c.x, c.y);
+           },
+           py::arg("x"), py::arg("y"), "cell (x, y) containing the world point (m); may be out of bounds")
+      .def("count", [](const Grid& g, int v) { return g.count(static_cast<std::uint8_t>(v)); }, py::arg("state"),
+           "number of cells with the given state (FREE, OCCUPIED, UNKNOWN)")
+      .def("copy", [](const Grid& g) { return Grid(g); }, "a deep copy")
+      .def("set_cell",
+           [](Grid& g, const py::object& x, const py::object& y, int state) {
+             const int xi = as_index(x, "x"), yi = as_index(y, "y");
+             if (!g.in_bounds(xi, yi))
+               throw py::value_error("cell (" + std::to_string(xi) + ", " + std::to_string(yi) + ") is outside the " +
+                                     std::to_string(g.width()) + " x " + std::to_string(g.height()) + " grid");
+             if (state < 0 || state > 2) throw py::value_error("state must be FREE (0), OCCUPIED (1) or UNKNOWN (2), got " + std::to_string(state));
+             g.set(xi, yi, static_cast<std::uint8_t>(state));
+           },
+           py::arg("x"), py::arg("y"), py::arg("state"), "sets one cell (modifies this grid in place)")
+      .def_property_readonly("revision", &Grid::revision, "changes whenever the content changes")
+      .def("__eq__",
+           [](const Grid& a, const Grid& b) {
+             return a.width() == b.width() && a.height() == b.height() && a.resolution() == b.resolution() &&
+                    a.origin().x == b.origin().x && a.origin().y == b.origin().y && a.origin_yaw() == b.origin_yaw() &&
+                    std::memcmp(a.data(), b.data(), a.size()) == 0;
+           })
+      .def("__repr__",
+           [](const Grid& g) {
+             return "Grid(" + std::to_string(g.width()) + "x" + std::to_string(g.height()) +
+                    ", resolution=" + std::string(py::repr(py::float_(g.resolution()))) + ", origin=(" +
+                    std::string(py::repr(py::float_(g.origin().x))) + ", " + std::string(py::repr(py::float_(g.origin().y))) +
+                    "), occupied=" + std::to_string(g.count(kOccupied)) + ", unknown=" + std::to_string(g.count(kUnknown)) + ")";
+           })
+      .def(py::pickle(
+          [](const Grid& g) {
+            return py::make_tuple(g.width(), g.height(), g.resolution(), g.origin().x, g.origin().y, g.origin_yaw(),
+                                  py::bytes(reinterpret_cast<const char*>(g.data()), g.size()));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw py::value_error("bad Grid pickle state");
+            Grid g(t[0].cast<int>(), t[1].cast<int>(), t[2].cast<double>(), Point2{t[3].cast<double>(), t[4].cast<double>()},
+                   t[5].cast<double>());
+            std::string b = t[6].cast<std::string>();
+            if (b.size() != g.size()) throw py::value_error("bad Grid pickle state");
+            std::memcpy(g.mutable_data(), b.data(), b.size());
+            g.touch();
+            return g;
+          }));
+  m.def("_grid_from_cells",
+        [](py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> cells, double resolution, double ox,
+           double oy, double yaw) {
+          if (cells.ndim() != 2 || cells.shape(0) == 0 || cells.shape(1) == 0) throw py::value_error("cells must be a non-empty 2-D array");
+          as_finite(resolution, "resolution", true);
+          Grid g(static_cast<int>(cells.shape(1)), static_cast<int>(cells.shape(0)), resolution, Point2{ox, oy}, yaw);
+          const std::uint8_t* s = cells.data();
+          for (std::size_t i = 0; i < g.size(); ++i) {
+            if (s[i] > 2) throw py::value_error("cells must hold 0 (free), 1 (occupied) or 2 (unknown), got " + std::to_string(s[i]));
+            g.mutable_data()[i] = s[i];
+          }
+          g.touch();
+          return g;
+        },
+        py::arg("cells"), py::arg("resolution") = 1.0, py::arg("ox") = 0.0, py::arg("oy") = 0.0, py::arg("yaw") = 0.0,
+        "Grid from a uint8 state array [y, x] (0 free, 1 occupied, 2 unknown).");
+}
+
+}  // namespace gridnav_py

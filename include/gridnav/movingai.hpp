@@ -1,0 +1,23 @@
+#pragma once
+/// \file movingai.hpp
+/// MovingAI `.map` parser (Sturtevant 2012 benchmark format), on an in-memory buffer.
+
+#include <cstddef>
+#include <string>
+
+#include "gridnav/grid.hpp"
+#include "gridnav/status.hpp"
+
+namespace gridnav {
+
+/// Where and why a parse failed.
+struct ParseError {
+  int line = 0;         ///< 1-based line number (0 when not line-specific)
+  std::string message;  ///< readable reason
+};
+
+/// Parses a MovingAI `.map` text (LF or CRLF). `.`, `G`, `S` are free; `@`, `O`, `T`, `W` blocked.
+/// Row y of the file is grid row y (no flip). Returns Success or ParseError with `err` filled.
+Status parse_movingai_map(const char* data, std::size_t size, Grid& out, ParseError& err);
+
+}  // namespace gridnav

@@ -1,0 +1,162 @@
+#pragma once
+/// \file search.hpp
+/// Grid A*: one search loop templated on its policies (neighbourhood, heuristic, weight, node penalty).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gridnav/grid.hpp"
+#include "gridnav/path_metrics.hpp"
+#include "gridnav/status.hpp"
+
+namespace gridnav {
+
+/// One move of a neighbourhood: displacement, Euclidean cost, and the cells it sweeps.
+struct Move {
+  std::int8_t dx = 0;  ///< column displacement
+  std::int8_t dy = 0;  ///< row displacement
+  double cost = 0.0;   ///< Euclidean length, cells
+  /// Cells (relative to the source cell) that must be free for the move to be legal,
+  /// the target included: every cell whose closed square the centre-to-centre segment touches
+  /// (interior only when corner cutting is allowed).
+  std::vector<Cell2> swept;
+};
+
+/// A set of moves: 4, 8, 16 or 24 neighbours. Swept cells are computed once, at construction.
+class Neighborhood {
+ public:
+  Neighborhood() = default;
+  /// Builds the 4-, 8-, 16- or 24-neighbourhood; any other size gives InvalidArgument.
+  static Status make(int size, bool corner_cutting, Neighborhood& out);
+  const std::vector<Move>& moves() const { return moves_; }  ///< the moves, in a fixed order
+  int size() const { return static_cast<int>(moves_.size()); }
+  int radius() const { return radius_; }  ///< largest |dx| or |dy| (1 or 2)
+  bool corner_cutting() const { return corner_cutting_; }
+
+ private:
+  std::vector<Move> moves_;
+  int radius_ = 1;
+  bool corner_cutting_ = false;
+};
+
+/// Cells touched by the segment between the centres of cell (0,0) and cell (dx,dy), excluding (0,0).
+/// `closed` = true counts a cell whose boundary (edge or corner) the segment touches.
+std::vector<Cell2> swept_cells(int dx, int dy, bool closed);
+
+/// Heuristic h(n) (to the goal, in cells).
+enum class HeuristicKind : std::uint8_t {
+  Auto = 0,       ///< tightest admissible for the neighbourhood: Manhattan (4), octile (8), Euclidean (16, 24)
+  Zero = 1,       ///< Dijkstra
+  Manhattan = 2,  ///< |dx| + |dy|
+  Octile = 3,     ///< max + (sqrt2 - 1) * min; admissible for 4 and 8 only
+  Euclidean = 4,  ///< sqrt(dx^2 + dy^2), the improved-A* paper's h(n)
+  Chebyshev = 5,  ///< max(|dx|, |dy|)
+};
+
+/// How the heuristic is weighted in f(n) = g(n) + w(n) * h(n).
+enum class WeightMode : std::uint8_t {
+  Constant = 0,  ///< w(n) = weight
+  DynamicX = 1,  ///< w(n) = L(d) = 1 + beta * ln(1 + d_x / D_x), improved-A* paper's f*(n)
+};
+
+/// What L(d) does when D_x = |x_start - x_goal| = 0 (start and goal in the same column).
+enum class DxZeroRule : std::uint8_t {
+  UseDy = 0,     ///< fall back to the y axis: d_y / D_y (the same idea on the axis that has extent)
+  Constant = 1,  ///< L = 1 everywhere (plain A*)
+};
+
+/// Parameters of a grid search, with defaults (classic 8-neighbour A*, no corner cutting).
+struct SearchParams {
+  int neighborhood = 8;                         ///< 4, 8, 16 or 24
+  bool corner_cutting = false;                  ///< allow moves that touch a blocked cell only at a corner/edge
+  HeuristicKind heuristic = HeuristicKind::Auto;  ///< h(n)
+  double weight = 1.0;                          ///< constant heuristic weight (>= 0)
+  WeightMode weight_mode = WeightMode::Constant;  ///< constant or the dynamic L(d)
+  double beta = 0.5;                            ///< gain of L(d) (paper: 0.4..0.6, 0.5 used)
+  DxZeroRule dx_zero = DxZeroRule::UseDy;       ///< L(d) when D_x = 0
+  double node_penalty = 0.0;                    ///< sigma, added to f* of nodes flagged in penalty_mask
+  bool unknown_is_free = false;                 ///< plan through unknown cells
+  std::uint64_t max_expansions = 0;             ///< expansion budget, 0 = unlimited
+  double time_limit_s = 0.0;                    ///< wall-clock budget in seconds, 0 = unlimited
+
+  /// InvalidArgument when a value is out of range (NaN, negative weight, unsupported neighbourhood...).
+  Status validate() const;
+};
+
+/// Result of a planning query (as OMPL's PlannerStatus plus solution data).
+struct PlanResult {
+  Status status = Status::NoPath;   ///< outcome
+  std::vector<Cell2> path;          ///< cells from start to goal inclusive (empty unless Success)
+  std::vector<Point2> waypoints;    ///< continuous waypoints (cell units) for planners that are not cell-based
+  double cost = 0.0;                ///< sum of move costs (cells); 0 unless Success
+  std::uint64_t expansions = 0;     ///< nodes taken off the open list and expanded (goal pop not counted)
+  double time_s = 0.0;              ///< wall-clock search time, seconds
+  PathMetrics metrics;              ///< length / nodes / turns / turning angle of the path
+  std::string message;              ///< readable reason when status != Success
+  bool found() const { return status == Status::Success; }
+};
+
+/// A* over a Grid. Reuses its buffers across queries: per-cell state is stamped with a search
+/// number, so nothing is cleared between queries. Not thread-safe: use one planner per thread.
+class AStarPlanner {
+ public:
+  AStarPlanner() : AStarPlanner(SearchParams{}) {}
+  /// Creates a planner; if params are invalid, every plan() returns InvalidArgument.
+  explicit AStarPlanner(const SearchParams& params);
+  /// Replaces the parameters; returns InvalidArgument (and keeps the old ones) when invalid.
+  Status set_params(const SearchParams& params);
+  const SearchParams& params() const { return params_; }
+  const Neighborhood& neighborhood() const { return nbh_; }
+
+  /// Plans from start to goal (cells). `penalty_mask`, if given, is a row-major byte mask of the
+  /// grid's size: nodes with a non-zero byte get params().node_penalty added to f*.
+  PlanResult plan(const Grid& grid, Cell2 start, Cell2 goal, const std::uint8_t* penalty_mask = nullptr);
+  /// As plan(), writing into `out` so its vectors' capacity is reused.
+  void plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const std::uint8_t* penalty_mask = nullptr);
+
+  /// Bytes of per-cell search state held (for memory reports).
+  std::size_t state_bytes() const;
+
+  /// One open-list entry (public for the implementation's heap).
+  struct HeapEntry {
+    double f;
+    double g;
+    std::uint32_t index;
+  };
+  /// Per-cell search state (16 bytes).
+  struct NodeState {
+    double g;
+    std::uint32_t stamp;  ///< 2*search (open) or 2*search+1 (closed)
+    std::uint8_t parent;  ///< move index that reached this node
+    std::uint8_t pad[3];
+  };
+
+ private:
+  template <class H, class W, class P>
+  void run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w, const P& pen);
+  void prepare(const Grid& grid);
+
+  SearchParams params_;
+  Status params_status_ = Status::Success;
+  Neighborhood nbh_;
+  // Padded blocked map (border of radius cells), rebuilt only when the grid's revision changes.
+  std::vector<std::uint8_t> blocked_;
+  std::uint64_t cached_revision_ = 0;
+  bool cached_unknown_free_ = false;
+  int pw_ = 0, ph_ = 0, pad_ = 0;
+  // Moves as padded-index offsets, swept offsets flattened.
+  std::vector<std::int64_t> move_off_;
+  std::vector<double> move_cost_;
+  std::vector<std::uint32_t> swept_begin_;
+  std::vector<std::int64_t> swept_off_;
+  std::vector<NodeState> nodes_;
+  std::vector<HeapEntry> heap_;
+  std::uint32_t search_ = 0;
+};
+
+/// One-shot convenience: plan with the given parameters.
+PlanResult astar(const Grid& grid, Cell2 start, Cell2 goal, const SearchParams& params = {});
+
+}  // namespace gridnav

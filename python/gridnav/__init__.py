@@ -1,0 +1,27 @@
+"""gridnav: robot path planning on occupancy grids.
+
+Global planners (classic A*, 24-neighbour A*, the improved A* of the seed paper), the optimised
+Dynamic Window Approach local planner and its baselines, map loaders (MovingAI, ROS map_server,
+OctoMap), and the drivers that reproduce both papers' experiments.
+"""
+
+from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
+from .maps import Scenario, load_map, load_scenarios
+from .planners import AStar, path_metrics
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "FREE",
+    "OCCUPIED",
+    "UNKNOWN",
+    "AStar",
+    "Grid",
+    "PathMetrics",
+    "PlanResult",
+    "Scenario",
+    "Status",
+    "load_map",
+    "load_scenarios",
+    "path_metrics",
+]

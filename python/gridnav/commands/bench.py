@@ -1,0 +1,82 @@
+"""`gridnav bench movingai FILE.map.scen...`: run every scenario, check optimality, report speed."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Dict, List
+
+import numpy as np
+
+from ..maps import load_map, load_scenarios, scenario_map_path
+from ..planners import AStar
+
+PLANNERS = {
+    "astar": lambda: AStar(neighborhood=8, corner_cutting=False, heuristic="octile"),
+    "dijkstra": lambda: AStar(neighborhood=8, corner_cutting=False, heuristic="zero"),
+}
+
+
+def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | None = None) -> Dict:
+    """Runs every scenario of one `.scen` file; returns counts, mismatches and timings."""
+    scens = load_scenarios(scen_path)
+    if limit is not None:
+        scens = scens[:limit]
+    grid = load_map(scenario_map_path(scen_path, scens[0] if scens else None))
+    p = PLANNERS[planner]()
+    times: List[float] = []
+    expansions = 0
+    mismatches = []
+    wall0 = time.perf_counter()
+    for i, s in enumerate(scens):
+        r = p.plan(grid, s.start, s.goal)
+        times.append(r.time_s)
+        expansions += r.expansions
+        ok = r.found and abs(r.cost - s.optimal_length) <= s.tolerance
+        if not ok:
+            mismatches.append({"index": i, "bucket": s.bucket, "start": s.start, "goal": s.goal,
+                               "expected": s.optimal_length, "got": r.cost if r.found else None,
+                               "status": r.status.name})
+    wall = time.perf_counter() - wall0
+    total = float(np.sum(times)) if times else 0.0
+    return {
+        "scenario_file": str(scen_path),
+        "map": Path(scenario_map_path(scen_path, scens[0] if scens else None)).name,
+        "planner": planner,
+        "instances": len(scens),
+        "mismatches": len(mismatches),
+        "mismatch_examples": mismatches[:5],
+        "total_search_s": total,
+        "wall_s": wall,
+        "median_query_ms": float(np.median(times)) * 1e3 if times else 0.0,
+        "expansions": expansions,
+        "expansions_per_s": expansions / total if total > 0 else 0.0,
+    }
+
+
+def _run(args) -> int:
+    rows = [bench_movingai_file(f, args.planner, args.limit) for f in args.files]
+    if args.json:
+        json.dump(rows, sys.stdout, indent=2)
+        print()
+    else:
+        hdr = f"{'map':<22} {'inst':>6} {'mism':>5} {'total s':>8} {'median ms':>10} {'Mexp/s':>7}"
+        print(hdr)
+        print("-" * len(hdr))
+        for r in rows:
+            print(f"{r['map']:<22} {r['instances']:>6} {r['mismatches']:>5} {r['total_search_s']:>8.3f} "
+                  f"{r['median_query_ms']:>10.3f} {r['expansions_per_s'] / 1e6:>7.2f}")
+    return 1 if any(r["mismatches"] for r in rows) else 0
+
+
+def register(sub) -> None:
+    p = sub.add_parser("bench", help="benchmarks (movingai: optimality and speed on MovingAI scenarios)")
+    bsub = p.add_subparsers(dest="suite", metavar="SUITE", required=True)
+    m = bsub.add_parser("movingai", help="run every scenario of MovingAI .scen files")
+    m.add_argument("files", nargs="+", metavar="FILE.map.scen")
+    m.add_argument("--planner", choices=sorted(PLANNERS), default="astar")
+    m.add_argument("--limit", type=int, default=None, help="only the first N scenarios of each file")
+    m.add_argument("--json", action="store_true", help="machine-readable output")
+    m.set_defaults(func=_run)

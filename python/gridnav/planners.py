@@ -1,0 +1,89 @@
+"""Grid planners: classic A* (4/8-neighbour) and the shared search loop's other neighbourhoods."""
+
+from __future__ import annotations
+
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
+
+_HEURISTICS = {
+    "auto": _core.HeuristicKind.AUTO,
+    "zero": _core.HeuristicKind.ZERO,
+    "dijkstra": _core.HeuristicKind.ZERO,
+    "manhattan": _core.HeuristicKind.MANHATTAN,
+    "octile": _core.HeuristicKind.OCTILE,
+    "euclidean": _core.HeuristicKind.EUCLIDEAN,
+    "chebyshev": _core.HeuristicKind.CHEBYSHEV,
+}
+
+
+def _budget_params(p: "_core.SearchParams", max_expansions: Optional[int], time_limit_s: Optional[float]) -> None:
+    if max_expansions is not None:
+        p.max_expansions = check_int(max_expansions, "max_expansions", minimum=1)
+    if time_limit_s is not None:
+        p.time_limit_s = check_real(time_limit_s, "time_limit_s", minimum=0.0, strict=True)
+
+
+class AStar:
+    """Grid A* with 4, 8, 16 or 24 neighbours.
+
+    Args:
+        neighborhood: 4, 8 (classic), 16 or 24 (the 5x5 block). Long moves are legal only when the
+            segment between the two cell centres touches no blocked cell.
+        corner_cutting: let a move graze a blocked cell at a corner (never for the MovingAI rule).
+        heuristic: "auto" (Manhattan for 4, octile for 8, Euclidean for 16/24: the tightest
+            admissible one), "octile", "euclidean", "manhattan", "chebyshev" or "zero" (Dijkstra).
+        weight: constant heuristic weight w in f = g + w * h (1 = optimal).
+        max_expansions: stop with BUDGET_EXCEEDED after this many expansions (None = no limit).
+        time_limit_s: stop with BUDGET_EXCEEDED after this much wall-clock time (None = no limit).
+        unknown_is_free: plan through unknown cells.
+
+    A planner object keeps its search buffers between queries; use one object per thread.
+    """
+
+    def __init__(self, neighborhood: int = 8, corner_cutting: bool = False, heuristic: str = "auto",
+                 weight: float = 1.0, max_expansions: Optional[int] = None, time_limit_s: Optional[float] = None,
+                 unknown_is_free: bool = False):
+        p = _core.SearchParams()
+        p.neighborhood = check_choice(check_int(neighborhood, "neighborhood"), "neighborhood", {4, 8, 16, 24})
+        p.corner_cutting = check_bool(corner_cutting, "corner_cutting")
+        if not isinstance(heuristic, str):
+            raise TypeError(f"heuristic must be a str, got {heuristic!r}")
+        p.heuristic = _HEURISTICS[check_choice(heuristic.lower(), "heuristic", set(_HEURISTICS))]
+        p.weight = check_real(weight, "weight", minimum=0.0)
+        p.unknown_is_free = check_bool(unknown_is_free, "unknown_is_free")
+        _budget_params(p, max_expansions, time_limit_s)
+        self._params = p
+        self._planner = _core.AStarPlanner(p)
+
+    @property
+    def params(self) -> "_core.SearchParams":
+        return self._planner.params
+
+    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
+        """Plans from `start` to `goal`, both (x, y) cells. Bad endpoints give a status, not an exception."""
+        check_grid(grid)
+        sx, sy = check_cell(start, "start")
+        gx, gy = check_cell(goal, "goal")
+        return self._planner.plan(grid, sx, sy, gx, gy)
+
+    def __repr__(self) -> str:
+        p = self._params
+        return (f"AStar(neighborhood={p.neighborhood}, corner_cutting={p.corner_cutting}, "
+                f"heuristic={p.heuristic.name.lower()!r}, weight={p.weight})")
+
+
+def path_metrics(path: Any, angle_tol_deg: float = 1e-7) -> _core.PathMetrics:
+    """Length, nodes, turns and total turning angle (degrees) of an (N, 2) path (cells or metres)."""
+    arr = np.asarray(path)
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"path must be a numeric (N, 2) array, got dtype {arr.dtype}")
+    if arr.ndim != 2 or (arr.shape[0] > 0 and arr.shape[1] != 2):
+        raise ValueError(f"path must have shape (N, 2), got {arr.shape}")
+    if arr.size and not np.isfinite(arr).all():
+        raise ValueError("path contains NaN or inf")
+    tol = check_real(angle_tol_deg, "angle_tol_deg", minimum=0.0)
+    return _core.path_metrics(np.ascontiguousarray(arr, dtype=np.float64).reshape(-1, 2), np.deg2rad(tol))

@@ -1,0 +1,32 @@
+import json
+import subprocess
+import sys
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "gridnav", *args], capture_output=True, text=True)
+
+
+def test_bench_movingai_json(maps_dir):
+    r = run("bench", "movingai", str(maps_dir / "movingai/dao/arena.map.scen"), "--json")
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)
+    assert rows[0]["instances"] == 160 and rows[0]["mismatches"] == 0
+    assert rows[0]["expansions_per_s"] > 0
+
+
+def test_bench_movingai_table(maps_dir):
+    r = run("bench", "movingai", str(maps_dir / "movingai/dao/den312d.map.scen"), "--limit", "20")
+    assert r.returncode == 0, r.stderr
+    assert "den312d.map" in r.stdout and "Mexp/s" in r.stdout
+
+
+def test_cli_errors_are_clean(tmp_path):
+    r = run("bench", "movingai", str(tmp_path / "missing.map.scen"))
+    assert r.returncode == 2 and "missing.map.scen" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_demo_writes_png(tmp_path):
+    r = run("demo", "--out", str(tmp_path))
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "demo_movingai.png").stat().st_size > 1000
