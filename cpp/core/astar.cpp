@@ -149,6 +149,7 @@ Status SearchParams::validate() const {
   if (!std::isfinite(time_limit_s) || time_limit_s < 0.0) return Status::InvalidArgument;
   if (static_cast<int>(heuristic) > static_cast<int>(HeuristicKind::Chebyshev)) return Status::InvalidArgument;
   if (static_cast<int>(weight_mode) > static_cast<int>(WeightMode::DynamicX)) return Status::InvalidArgument;
+  if (static_cast<int>(dx_zero) > static_cast<int>(DxZeroRule::Constant)) return Status::InvalidArgument;
   return Status::Success;
 }
 

@@ -8,6 +8,7 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
+from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 
 __version__ = "0.1.0"
 
@@ -16,6 +17,10 @@ __all__ = [
     "OCCUPIED",
     "UNKNOWN",
     "AStar",
+    "ConcaveShapes",
+    "DEFAULT_CONCAVE_SHAPES",
+    "ImprovedAStar",
+    "detect_concave",
     "Grid",
     "PathMetrics",
     "PlanResult",

@@ -1,0 +1,511 @@
+// Concave-pocket detector (improved-A* paper) and ImprovedAStarPlanner.
+#include "gridnav/concave.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace gridnav {
+namespace {
+
+// The default library as data (see concave.hpp for the format).
+constexpr const char kDefaultLibrary[] = R"LIB(
+; gridnav default concave-shape library (improved-A* paper's pre-defined concave shapes).
+; '#' blocked (outside the grid counts as blocked), '.' free pocket cell (marked), '_' free (not marked),
+; '?' don't care. Each shape is also used rotated by 90/180/270 degrees and mirrored.
+; U pockets: a dead-end channel of interior width W and depth D, mouth facing down as written.
+shape u_w1_d1
+?#?
+#.#
+
+shape u_w1_d2
+?#?
+#.#
+#.#
+
+shape u_w1_d3
+?#?
+#.#
+#.#
+#.#
+
+shape u_w1_d4
+?#?
+#.#
+#.#
+#.#
+#.#
+
+shape u_w1_d5
+?#?
+#.#
+#.#
+#.#
+#.#
+#.#
+
+shape u_w1_d6
+?#?
+#.#
+#.#
+#.#
+#.#
+#.#
+#.#
+
+shape u_w2_d1
+?##?
+#..#
+
+shape u_w2_d2
+?##?
+#..#
+#..#
+
+shape u_w2_d3
+?##?
+#..#
+#..#
+#..#
+
+shape u_w2_d4
+?##?
+#..#
+#..#
+#..#
+#..#
+
+shape u_w2_d5
+?##?
+#..#
+#..#
+#..#
+#..#
+#..#
+
+shape u_w2_d6
+?##?
+#..#
+#..#
+#..#
+#..#
+#..#
+#..#
+
+shape u_w3_d2
+?###?
+#...#
+#...#
+
+shape u_w3_d3
+?###?
+#...#
+#...#
+#...#
+
+shape u_w3_d4
+?###?
+#...#
+#...#
+#...#
+#...#
+
+shape u_w3_d5
+?###?
+#...#
+#...#
+#...#
+#...#
+#...#
+
+shape u_w3_d6
+?###?
+#...#
+#...#
+#...#
+#...#
+#...#
+#...#
+
+shape u_w4_d2
+?####?
+#....#
+#....#
+
+shape u_w4_d3
+?####?
+#....#
+#....#
+#....#
+
+shape u_w4_d4
+?####?
+#....#
+#....#
+#....#
+#....#
+
+shape u_w4_d5
+?####?
+#....#
+#....#
+#....#
+#....#
+#....#
+
+shape u_w4_d6
+?####?
+#....#
+#....#
+#....#
+#....#
+#....#
+#....#
+
+shape u_w5_d3
+?#####?
+#.....#
+#.....#
+#.....#
+
+shape u_w5_d4
+?#####?
+#.....#
+#.....#
+#.....#
+#.....#
+
+shape u_w5_d5
+?#####?
+#.....#
+#.....#
+#.....#
+#.....#
+#.....#
+
+shape u_w5_d6
+?#####?
+#.....#
+#.....#
+#.....#
+#.....#
+#.....#
+#.....#
+
+; C (bottle) pockets: the mouth is narrower than the pocket.
+shape c_w3_d2_m1
+?###?
+#...#
+#...#
+##.##
+
+shape c_w3_d3_m1
+?###?
+#...#
+#...#
+#...#
+##.##
+
+shape c_w5_d2_m1
+?#####?
+#.....#
+#.....#
+###.###
+
+shape c_w5_d2_m3
+?#####?
+#.....#
+#.....#
+##...##
+
+shape c_w5_d3_m1
+?#####?
+#.....#
+#.....#
+#.....#
+###.###
+
+shape c_w5_d3_m3
+?#####?
+#.....#
+#.....#
+#.....#
+##...##
+
+shape c_w5_d4_m3
+?#####?
+#.....#
+#.....#
+#.....#
+#.....#
+##...##
+
+)LIB";
+
+bool is_pattern_char(char c) { return c == '#' || c == '.' || c == '_' || c == '?'; }
+
+// Rotates a shape by 90 degrees clockwise: new (x, y) = (h - 1 - y, x).
+ConcaveShape rotate(const ConcaveShape& s) {
+  ConcaveShape r = s;
+  r.width = s.height;
+  r.height = s.width;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) r.cells[static_cast<std::size_t>(x) * r.width + (s.height - 1 - y)] = s.cells[static_cast<std::size_t>(y) * s.width + x];
+  return r;
+}
+
+// Mirrors a shape left-right.
+ConcaveShape mirror(const ConcaveShape& s) {
+  ConcaveShape r = s;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) r.cells[static_cast<std::size_t>(y) * s.width + (s.width - 1 - x)] = s.cells[static_cast<std::size_t>(y) * s.width + x];
+  return r;
+}
+
+bool same_pattern(const ConcaveShape& a, const ConcaveShape& b) {
+  return a.width == b.width && a.height == b.height && a.cells == b.cells;
+}
+
+void set_err(ParseError& err, int line, const char* fmt, const std::string& a = std::string()) {
+  char buf[240];
+  std::snprintf(buf, sizeof buf, fmt, a.c_str());
+  err.line = line;
+  err.message = buf;
+}
+
+}  // namespace
+
+const char* default_concave_library_text() { return kDefaultLibrary + 1; }  // skip the leading newline
+
+Status ConcaveLibrary::parse(const char* text, std::size_t size, ConcaveLibrary& out, ParseError& err) {
+  err = ParseError{};
+  ConcaveLibrary lib;
+  if (text == nullptr && size != 0) {
+    set_err(err, 0, "null text");
+    return Status::ParseError;
+  }
+  ConcaveShape cur;
+  bool in_shape = false;
+  int shape_line = 0;
+  auto close_shape = [&](int line) -> bool {
+    if (!in_shape) return true;
+    in_shape = false;
+    if (cur.height == 0) {
+      set_err(err, shape_line, "shape '%s' has no rows", cur.name);
+      return false;
+    }
+    if (cur.cells.find('.') == std::string::npos) {
+      set_err(err, shape_line, "shape '%s' has no pocket cell '.'", cur.name);
+      return false;
+    }
+    (void)line;
+    cur.base = static_cast<int>(lib.base_.size());
+    lib.base_.push_back(cur);
+    return true;
+  };
+  std::size_t pos = 0;
+  int line_no = 0;
+  while (pos < size) {
+    std::size_t end = pos;
+    while (end < size && text[end] != '\n') ++end;
+    std::string line(text + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // Trim trailing spaces/tabs.
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+    std::size_t lead = 0;
+    while (lead < line.size() && (line[lead] == ' ' || line[lead] == '\t')) ++lead;
+    line.erase(0, lead);
+    if (!line.empty() && line[0] == ';') continue;
+    if (line.empty()) {
+      if (!close_shape(line_no)) return Status::ParseError;
+      continue;
+    }
+    if (line.compare(0, 6, "shape ") == 0 || line == "shape") {
+      if (!close_shape(line_no)) return Status::ParseError;
+      std::string name = line.size() > 6 ? line.substr(6) : std::string();
+      std::size_t b = name.find_first_not_of(" \t");
+      name = b == std::string::npos ? std::string() : name.substr(b);
+      if (name.empty() || name.find_first_of(" \t") != std::string::npos) {
+        set_err(err, line_no, "'shape' needs one name without spaces, got '%s'", line);
+        return Status::ParseError;
+      }
+      cur = ConcaveShape{};
+      cur.name = name;
+      in_shape = true;
+      shape_line = line_no;
+      continue;
+    }
+    if (!in_shape) {
+      set_err(err, line_no, "pattern row outside a shape (start shapes with 'shape NAME'): '%s'", line);
+      return Status::ParseError;
+    }
+    for (char c : line) {
+      if (!is_pattern_char(c)) {
+        set_err(err, line_no, "unexpected character in pattern row '%s' (allowed: # . _ ?)", line);
+        return Status::ParseError;
+      }
+    }
+    if (cur.height > 0 && static_cast<int>(line.size()) != cur.width) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf, "row of length %d in shape '%s' whose rows have length %d",
+                    static_cast<int>(line.size()), cur.name.c_str(), cur.width);
+      err.line = line_no;
+      err.message = buf;
+      return Status::ParseError;
+    }
+    if (line.size() > 64) {
+      set_err(err, line_no, "pattern row longer than 64 cells in shape '%s'", cur.name);
+      return Status::ParseError;
+    }
+    cur.width = static_cast<int>(line.size());
+    ++cur.height;
+    if (cur.height > 64) {
+      set_err(err, line_no, "shape '%s' has more than 64 rows", cur.name);
+      return Status::ParseError;
+    }
+    cur.cells += line;
+  }
+  if (!close_shape(line_no)) return Status::ParseError;
+  if (lib.base_.empty()) {
+    set_err(err, 0, "the library defines no shape");
+    return Status::ParseError;
+  }
+  // All 8 orientations, without duplicates (a symmetric U has 4).
+  for (const ConcaveShape& b : lib.base_) {
+    ConcaveShape s = b;
+    for (int m = 0; m < 2; ++m) {
+      for (int r = 0; r < 4; ++r) {
+        ConcaveShape o = s;
+        o.name = b.name + "/r" + std::to_string(r * 90) + (m ? "m" : "");
+        bool dup = false;
+        for (const ConcaveShape& e : lib.oriented_) dup = dup || same_pattern(e, o);
+        if (!dup) lib.oriented_.push_back(o);
+        s = rotate(s);
+      }
+      s = mirror(b);
+    }
+    lib.max_extent_ = std::max(lib.max_extent_, std::max(b.width, b.height));
+  }
+  out = std::move(lib);
+  return Status::Success;
+}
+
+ConcaveLibrary ConcaveLibrary::default_library() {
+  ConcaveLibrary lib;
+  ParseError err;
+  const char* t = default_concave_library_text();
+  ConcaveLibrary::parse(t, std::strlen(t), lib, err);
+  return lib;
+}
+
+Status detect_concave(const Grid& grid, const ConcaveLibrary& library, int window, std::vector<std::uint8_t>& mask,
+                      bool unknown_is_free) {
+  if (window < 3 || library.max_extent() > window) return Status::InvalidArgument;
+  const int w = grid.width(), h = grid.height();
+  mask.assign(grid.size(), 0);
+  if (grid.empty()) return Status::Success;
+  // 1. Free map padded with a blocked border as wide as the largest shape (outside = blocked).
+  const int pad = library.max_extent();
+  const int pw = w + 2 * pad, ph = h + 2 * pad;
+  std::vector<std::uint8_t> freec(static_cast<std::size_t>(pw) * ph, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) freec[static_cast<std::size_t>(y + pad) * pw + x + pad] = grid.is_free(x, y, unknown_is_free);
+  // 2. Each oriented shape at each placement that overlaps the grid: check constraints, mark '.' cells.
+  std::vector<int> need_blocked, need_free, pocket;  // offsets within the padded map
+  for (const ConcaveShape& s : library.shapes()) {
+    need_blocked.clear();
+    need_free.clear();
+    pocket.clear();
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const char c = s.cells[static_cast<std::size_t>(y) * s.width + x];
+        const int off = y * pw + x;
+        if (c == '#') need_blocked.push_back(off);
+        if (c == '.' || c == '_') need_free.push_back(off);
+        if (c == '.') pocket.push_back(off);
+      }
+    for (int oy = pad - s.height + 1; oy < pad + h; ++oy) {
+      for (int ox = pad - s.width + 1; ox < pad + w; ++ox) {
+        const int base = oy * pw + ox;
+        bool ok = true;
+        for (int off : need_free)
+          if (!freec[base + off]) {
+            ok = false;
+            break;
+          }
+        if (!ok) continue;
+        for (int off : need_blocked)
+          if (freec[base + off]) {
+            ok = false;
+            break;
+          }
+        if (!ok) continue;
+        for (int off : pocket) {
+          const int p = base + off;
+          const int py = p / pw, px = p - py * pw;
+          mask[static_cast<std::size_t>(py - pad) * w + (px - pad)] = 1;  // free => inside the grid
+        }
+      }
+    }
+  }
+  return Status::Success;
+}
+
+ImprovedParams ImprovedParams::paper() {
+  ImprovedParams p;
+  p.search.neighborhood = 24;
+  p.search.heuristic = HeuristicKind::Euclidean;
+  p.search.weight_mode = WeightMode::DynamicX;
+  p.search.beta = 0.5;
+  p.search.node_penalty = 10.0;
+  p.concave = true;
+  p.window = 7;
+  return p;
+}
+
+ImprovedAStarPlanner::ImprovedAStarPlanner(const ImprovedParams& params)
+    : ImprovedAStarPlanner(params, ConcaveLibrary::default_library()) {}
+
+ImprovedAStarPlanner::ImprovedAStarPlanner(const ImprovedParams& params, const ConcaveLibrary& library)
+    : params_(params), library_(library), astar_(params.search) {
+  if (params.search.validate() != Status::Success) status_ = Status::InvalidArgument;
+  if (params.concave && (params.window < 3 || library.empty() || library.max_extent() > params.window))
+    status_ = Status::InvalidArgument;
+}
+
+PlanResult ImprovedAStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
+  PlanResult r;
+  plan(grid, start, goal, r);
+  return r;
+}
+
+void ImprovedAStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
+  last_detect_s_ = 0.0;
+  if (status_ != Status::Success) {
+    out = PlanResult{};
+    out.status = Status::InvalidArgument;
+    out.message = "invalid improved-A* parameters (search params, window or shape library)";
+    return;
+  }
+  const std::uint8_t* pm = nullptr;
+  if (params_.concave && params_.search.node_penalty > 0.0) {
+    // 1. Concave mask, recomputed only when the grid's content or shape changed.
+    if (mask_revision_ != grid.revision() || mask_w_ != grid.width() || mask_h_ != grid.height()) {
+      const auto t0 = std::chrono::steady_clock::now();
+      detect_concave(grid, library_, params_.window, mask_, params_.search.unknown_is_free);
+      last_detect_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      mask_revision_ = grid.revision();
+      mask_w_ = grid.width();
+      mask_h_ = grid.height();
+    }
+    pm = mask_.empty() ? nullptr : mask_.data();
+  }
+  // 2. The shared A* loop with the mask as its penalty policy (sigma on f*, never on g).
+  astar_.plan(grid, start, goal, out, pm);
+  out.time_s += last_detect_s_;
+}
+
+}  // namespace gridnav

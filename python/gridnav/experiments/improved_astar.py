@@ -1,0 +1,355 @@
+"""Seed 001's experiment: classic 8-neighbour A* vs plain 24-neighbour A* vs the improved A*.
+
+35 x 35 grids at 10 % and 20 % obstacles: the two fixed maps shipped in ``maps/seed001/`` (designed with
+U / C traps facing the start, like the paper's figures) and >= 100 seeded random maps per density.
+Start (2, 32) (bottom-left, y grows downwards as in the .map file) and goal (32, 2) (top-right) on every
+map; on random maps the 3 x 3 blocks around them are kept free, exactly round(density * 1225) other
+cells are blocked, and a map without a path is redrawn from the same generator.
+
+    from gridnav.experiments import improved_astar
+    res = improved_astar.run()                      # dict: rows, summary, paper, criteria
+    improved_astar.write_outputs(res, "results/")   # Markdown, CSV, figures
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import statistics
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from .. import _core
+from .._validate import check_bool, check_choice, check_int
+from ..data import maps_dir
+from ..improved import ImprovedAStar
+from ..maps import load_map
+from ..planners import AStar
+
+SIZE = 35
+START = (2, 32)
+GOAL = (32, 2)
+DENSITIES = (10, 20)
+FIXED_MAPS = {10: "seed001/astar35_10.map", 20: "seed001/astar35_20.map"}
+ALGORITHMS = ("classic", "a24", "improved")
+LABELS = {"classic": "Traditional A* (8-nbr)", "a24": "24-Neighbourhood A*", "improved": "Improved A*"}
+
+#: The paper's table, transcribed (labelled as the paper's in every output).
+PAPER_TABLE: Tuple[Dict[str, Any], ...] = (
+    dict(algorithm="classic", density=10, length=41.0, expansions=360, time_s=0.70, turning_angle_deg=315.0),
+    dict(algorithm="classic", density=20, length=42.8, expansions=496, time_s=0.91, turning_angle_deg=405.0),
+    dict(algorithm="a24", density=10, length=40.8, expansions=336, time_s=0.68, turning_angle_deg=225.0,
+         opt_length=0.5, opt_expansions=6.7, opt_time=2.9, opt_angle=28.6),
+    dict(algorithm="a24", density=20, length=44.0, expansions=402, time_s=0.89, turning_angle_deg=251.6,
+         opt_length=-2.8, opt_expansions=19.0, opt_time=2.2, opt_angle=37.9),
+    dict(algorithm="improved", density=10, length=40.1, expansions=112, time_s=0.65, turning_angle_deg=186.0,
+         opt_length=2.2, opt_expansions=68.9, opt_time=7.1, opt_angle=41.0),
+    dict(algorithm="improved", density=20, length=41.6, expansions=144, time_s=0.85, turning_angle_deg=72.0,
+         opt_length=2.8, opt_expansions=70.9, opt_time=6.6, opt_angle=82.2),
+)
+
+METRICS = ("length", "expansions", "time_ms", "turning_angle_deg", "turns")
+
+
+def planners(classic_heuristic: str = "euclidean") -> Dict[str, Any]:
+    """The three planners of the comparison (classic A* uses the paper's Euclidean h by default)."""
+    return {
+        "classic": AStar(neighborhood=8, heuristic=classic_heuristic),
+        "a24": ImprovedAStar(dynamic_weight=False, concave=False),
+        "improved": ImprovedAStar(),
+    }
+
+
+def random_map(seed: int, density: int, size: int = SIZE, max_tries: int = 1000) -> Tuple[np.ndarray, int]:
+    """Seeded random map (bool [y, x], True = blocked) with a path START -> GOAL; also the draws needed."""
+    rng = np.random.default_rng([int(seed), int(density), 1])
+    keep = np.zeros((size, size), dtype=bool)
+    for (x, y) in (START, GOAL):
+        keep[max(0, y - 1):y + 2, max(0, x - 1):x + 2] = True
+    cand = np.flatnonzero(~keep.ravel())
+    n = int(round(density / 100.0 * size * size))
+    probe = AStar(neighborhood=8)
+    for tries in range(1, max_tries + 1):
+        occ = np.zeros(size * size, dtype=bool)
+        occ[rng.choice(cand, size=n, replace=False)] = True
+        occ = occ.reshape(size, size)
+        if probe.plan(_core.Grid(occ), START, GOAL).found:
+            return occ, tries
+    raise RuntimeError(f"no connected map after {max_tries} draws (seed {seed}, density {density})")
+
+
+def design_fixed_map(density: int) -> np.ndarray:
+    """The shipped fixed maps (maps/seed001/astar35_{10,20}.map), reproducibly: U / C traps facing the
+    start plus seeded scattered cells up to exactly round(density * 1225) blocked cells."""
+    density = check_choice(density, "density", set(DENSITIES))
+    occ = np.zeros((SIZE, SIZE), dtype=bool)
+    keep = np.zeros_like(occ)  # trap interiors and a 1-cell margin stay free of scattered cells
+
+    def u_left(x0: int, y0: int, w: int, d: int) -> None:   # opening to the left (towards the start)
+        keep[max(0, y0 - 1):y0 + w + 3, max(0, x0 - 2):x0 + d + 2] = True
+        occ[y0, x0:x0 + d + 1] = True
+        occ[y0 + w + 1, x0:x0 + d + 1] = True
+        occ[y0:y0 + w + 2, x0 + d] = True
+
+    def u_down(x0: int, y0: int, w: int, d: int) -> None:   # opening downwards (towards the start)
+        keep[max(0, y0 - 1):y0 + d + 3, max(0, x0 - 1):x0 + w + 3] = True
+        occ[y0, x0:x0 + w + 2] = True
+        occ[y0:y0 + d + 1, x0] = True
+        occ[y0:y0 + d + 1, x0 + w + 1] = True
+
+    # Traps on the start->goal diagonal, each facing the start (as in the paper's figures).
+    u_left(8, 22, 5, 4)       # 5 wide x 4 deep, fits the 7x7 window
+    u_down(19, 9, 5, 5)
+    if density == 20:
+        u_left(24, 15, 3, 3)
+        u_down(10, 11, 3, 3)
+        keep[27:33, 14:20] = True
+        occ[28:31, 15] = True  # a bottle ("C") with a narrow mouth near the start
+        occ[28, 15:19] = True
+        occ[31, 15:19] = True
+        occ[28:30, 18] = True
+    target = int(round(density / 100.0 * SIZE * SIZE))
+    for (x, y) in (START, GOAL):
+        keep[y - 2:y + 3, x - 2:x + 3] = True
+    rng = np.random.default_rng([1, density])
+    free_idx = np.flatnonzero((~occ & ~keep).ravel())
+    rng.shuffle(free_idx)
+    flat = occ.ravel()
+    probe = AStar(neighborhood=8)
+    for i in free_idx:
+        if flat.sum() >= target:
+            break
+        flat[i] = True
+        if not probe.plan(_core.Grid(flat.reshape(SIZE, SIZE)), START, GOAL).found:
+            flat[i] = False
+    return flat.reshape(SIZE, SIZE)
+
+
+def map_text(occ: np.ndarray) -> str:
+    """MovingAI .map text of a bool map ('@' blocked, '.' free)."""
+    h, w = occ.shape
+    rows = ["".join("@" if v else "." for v in row) for row in occ]
+    return f"type octile\nheight {h}\nwidth {w}\nmap\n" + "\n".join(rows) + "\n"
+
+
+def _row(source: str, density: int, seed: Optional[int], name: str, planner: Any, grid: _core.Grid) -> Dict[str, Any]:
+    r = planner.plan(grid, START, GOAL)
+    detect_ms = getattr(planner, "last_detect_time_s", 0.0) * 1e3
+    return dict(source=source, density=density, seed=seed, algorithm=name, found=bool(r.found),
+                length=r.length, cost=r.cost, expansions=int(r.expansions), time_ms=r.time_s * 1e3,
+                detect_ms=detect_ms, turning_angle_deg=r.turning_angle_deg, turns=int(r.turns),
+                nodes=int(r.nodes))
+
+
+def _random_rows(args: Tuple[int, int, str]) -> List[Dict[str, Any]]:
+    seed, density, heur = args
+    occ, _ = random_map(seed, density)
+    grid = _core.Grid(occ)
+    return [_row("random", density, seed, n, p, grid) for n, p in planners(heur).items()]
+
+
+def fixed_grid(density: int) -> _core.Grid:
+    """The shipped fixed map of a density."""
+    return load_map(maps_dir() / FIXED_MAPS[density])
+
+
+def _summarise(rows: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    out = []
+    keys = sorted({(r["source"], r["density"]) for r in rows}, key=lambda k: (k[0] != "fixed", k[1]))
+    for source, density in keys:
+        means: Dict[str, Dict[str, float]] = {}
+        for alg in ALGORITHMS:
+            sel = [r for r in rows if r["source"] == source and r["density"] == density and r["algorithm"] == alg]
+            sel = [r for r in sel if r["found"]]
+            if not sel:
+                continue
+            s: Dict[str, Any] = dict(source=source, density=density, algorithm=alg, maps=len(sel))
+            for m in METRICS + ("detect_ms",):
+                vals = [float(r[m]) for r in sel]
+                s[m] = statistics.fmean(vals)
+                s[m + "_sd"] = statistics.pstdev(vals) if len(vals) > 1 else 0.0
+            means[alg] = s
+            out.append(s)
+        base = means.get("classic")
+        for alg, s in means.items():
+            for m, key in (("length", "opt_length"), ("expansions", "opt_expansions"), ("time_ms", "opt_time"),
+                           ("turning_angle_deg", "opt_angle")):
+                s[key] = None if alg == "classic" or not base or base[m] == 0 else 100.0 * (base[m] - s[m]) / base[m]
+    return out
+
+
+def _criteria(summary: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """The issue's "Done when": improved vs classic on random maps (ratios of the means)."""
+    out = []
+    for density in DENSITIES:
+        c = next((s for s in summary if s["source"] == "random" and s["density"] == density
+                  and s["algorithm"] == "classic"), None)
+        i = next((s for s in summary if s["source"] == "random" and s["density"] == density
+                  and s["algorithm"] == "improved"), None)
+        if not c or not i:
+            continue
+        e, l_, a = i["expansions"] / c["expansions"], i["length"] / c["length"], \
+            (i["turning_angle_deg"] / c["turning_angle_deg"] if c["turning_angle_deg"] else math.nan)
+        out.append(dict(density=density, expansions_ratio=e, expansions_ok=e <= 0.5,
+                        length_ratio=l_, length_ok=l_ <= 1.02, angle_ratio=a, angle_ok=a <= 0.7))
+    return out
+
+
+def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 1,
+        densities: Sequence[int] = DENSITIES, classic_heuristic: str = "euclidean") -> Dict[str, Any]:
+    """Runs the experiment. Returns dict(rows=per-map rows, summary=means/sd + optimization %,
+    paper=PAPER_TABLE rows, criteria=the issue's done-when checks, settings=...).
+
+    Args:
+        quick: 10 random maps per density instead of 100 (ignored when `seeds` is given).
+        seeds: random-map seeds (default range(100), or range(10) when quick).
+        jobs: worker processes for the random maps (1 = in this process).
+        densities: obstacle densities in percent (10 and/or 20).
+        classic_heuristic: h of the classic 8-neighbour A* ("euclidean" as in the paper, or "octile").
+    """
+    quick = check_bool(quick, "quick")
+    jobs = check_int(jobs, "jobs", minimum=1)
+    seeds = list(range(10 if quick else 100)) if seeds is None else [check_int(s, "seeds") for s in seeds]
+    dens = [check_choice(check_int(d, "densities"), "densities", set(DENSITIES)) for d in densities]
+    if not dens:
+        raise ValueError("densities must not be empty")
+    rows: List[Dict[str, Any]] = []
+    for d in dens:
+        grid = fixed_grid(d)
+        rows += [_row("fixed", d, None, n, p, grid) for n, p in planners(classic_heuristic).items()]
+    tasks = [(s, d, classic_heuristic) for d in dens for s in seeds]
+    if jobs > 1 and len(tasks) > 1:
+        with ProcessPoolExecutor(max_workers=jobs) as ex:
+            for chunk in ex.map(_random_rows, tasks, chunksize=max(1, len(tasks) // (4 * jobs))):
+                rows += chunk
+    else:
+        for t in tasks:
+            rows += _random_rows(t)
+    summary = _summarise(rows)
+    return dict(rows=rows, summary=summary, paper=[dict(p) for p in PAPER_TABLE if p["density"] in dens],
+                criteria=_criteria(summary),
+                settings=dict(size=SIZE, start=START, goal=GOAL, seeds=len(seeds), densities=dens,
+                              classic_heuristic=classic_heuristic, beta=0.5, sigma=10.0, window=7))
+
+
+def _f(v: Any, nd: int = 1) -> str:
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        return f"{v:.{nd}f}"
+    return str(v)
+
+
+def markdown_table(result: Dict[str, Any]) -> str:
+    """Markdown: ours (fixed maps, random maps as mean ± sd) beside the paper's table, and the criteria."""
+    out = io.StringIO()
+    st = result["settings"]
+    out.write(f"Seed 001 (improved A*): {st['size']}x{st['size']} grids, start {tuple(st['start'])}, goal "
+              f"{tuple(st['goal'])}, {st['seeds']} random maps per density; classic A* h = "
+              f"{st['classic_heuristic']}. Optimization % = (classic - algorithm) / classic x 100 "
+              "(of the means). Time = search wall-clock (improved A*: includes the concave detector).\n\n")
+    out.write("| Source | Algorithm | Obstacles | Maps | Path length | Searched nodes | Time (ms) | "
+              "Turning angle (°) | Turns | Opt. length % | Opt. nodes % | Opt. time % | Opt. angle % |\n")
+    out.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    for s in result["summary"]:
+        sd = s["source"] == "random"
+
+        def cell(m: str, nd: int = 1) -> str:
+            return f"{s[m]:.{nd}f} ± {s[m + '_sd']:.{nd}f}" if sd else f"{s[m]:.{nd}f}"
+
+        src = "ours, random" if sd else "ours, fixed map"
+        out.write(f"| {src} | {LABELS[s['algorithm']]} | {s['density']}% | {s['maps']} | {cell('length', 2)} | "
+                  f"{cell('expansions')} | {cell('time_ms', 3)} | {cell('turning_angle_deg')} | {cell('turns')} | "
+                  f"{_f(s['opt_length'])} | {_f(s['opt_expansions'])} | {_f(s['opt_time'])} | {_f(s['opt_angle'])} |\n")
+    for p in result["paper"]:
+        out.write(f"| **paper's** | {LABELS[p['algorithm']]} | {p['density']}% | ? | {p['length']:.1f} | "
+                  f"{p['expansions']} | {p['time_s'] * 1e3:.0f} | {p['turning_angle_deg']:.1f} | — | "
+                  f"{_f(p.get('opt_length'))} | {_f(p.get('opt_expansions'))} | {_f(p.get('opt_time'))} | "
+                  f"{_f(p.get('opt_angle'))} |\n")
+    if result["criteria"]:
+        out.write("\nIssue's done-when (improved vs classic A*, random maps, ratio of means):\n\n")
+        out.write("| Obstacles | Nodes ratio (<= 0.50) | Length ratio (<= 1.02) | Turning-angle ratio (<= 0.70) |\n")
+        out.write("|---|---|---|---|\n")
+        for c in result["criteria"]:
+            def ok(b: bool) -> str:
+                return "holds" if b else "does NOT hold"
+            out.write(f"| {c['density']}% | {c['expansions_ratio']:.3f} ({ok(c['expansions_ok'])}) | "
+                      f"{c['length_ratio']:.4f} ({ok(c['length_ok'])}) | {c['angle_ratio']:.3f} "
+                      f"({ok(c['angle_ok'])}) |\n")
+    return out.getvalue()
+
+
+def write_csv(result: Dict[str, Any], path: Any) -> Path:
+    """Per-map rows as CSV (one row per map and algorithm; fixed maps have an empty seed)."""
+    path = Path(path)
+    rows = result["rows"]
+    fields = list(rows[0].keys()) if rows else []
+    with path.open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if v is None else v) for k, v in r.items()})
+    return path
+
+
+def plot_paths(out_dir: Any, densities: Sequence[int] = DENSITIES) -> Path:
+    """Figure: the three planners' paths over each fixed map."""
+    import matplotlib.pyplot as plt
+
+    out = Path(out_dir) / "improved_astar_paths.png"
+    fig, axes = plt.subplots(1, len(densities), figsize=(6 * len(densities), 6), squeeze=False)
+    styles = {"classic": ("tab:red", "-"), "a24": ("tab:blue", "--"), "improved": ("tab:green", "-")}
+    for ax, d in zip(axes[0], densities):
+        grid = fixed_grid(d)
+        ax.imshow(grid.occupied, cmap="gray_r", origin="upper", interpolation="nearest")
+        for name, p in planners().items():
+            r = p.plan(grid, START, GOAL)
+            if r.found:
+                c, ls = styles[name]
+                ax.plot(r.path[:, 0], r.path[:, 1], color=c, ls=ls, lw=2,
+                        label=f"{LABELS[name]}: L={r.length:.1f}, n={r.expansions}, {r.turning_angle_deg:.0f}°")
+        ax.plot(*START, "ko", ms=8)
+        ax.plot(*GOAL, "k*", ms=12)
+        ax.set_title(f"fixed map, {d}% obstacles")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.04), fontsize=8)
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
+def plot_concave_mask(out_dir: Any, densities: Sequence[int] = DENSITIES) -> Path:
+    """Figure: the concave-pocket mask (detect_concave) over each fixed map."""
+    import matplotlib.pyplot as plt
+    from ..improved import detect_concave
+
+    out = Path(out_dir) / "improved_astar_concave_mask.png"
+    fig, axes = plt.subplots(1, len(densities), figsize=(6 * len(densities), 6), squeeze=False)
+    for ax, d in zip(axes[0], densities):
+        grid = fixed_grid(d)
+        mask = detect_concave(grid)
+        img = np.ones((SIZE, SIZE, 3))
+        img[grid.occupied] = (0.1, 0.1, 0.1)
+        img[mask] = (1.0, 0.55, 0.0)
+        ax.imshow(img, origin="upper", interpolation="nearest")
+        ax.set_title(f"concave mask, {d}% map: {int(mask.sum())} cells")
+    fig.savefig(out, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return out
+
+
+def write_outputs(result: Dict[str, Any], out_dir: Any) -> Dict[str, Path]:
+    """Writes improved_astar.md, improved_astar.csv and the two figures into out_dir."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    md = out / "improved_astar.md"
+    md.write_text(markdown_table(result))
+    dens = result["settings"]["densities"]
+    return dict(markdown=md, csv=write_csv(result, out / "improved_astar.csv"),
+                paths=plot_paths(out, dens), mask=plot_concave_mask(out, dens))
