@@ -407,47 +407,50 @@ Status detect_concave(const Grid& grid, const ConcaveLibrary& library, int windo
   const int w = grid.width(), h = grid.height();
   mask.assign(grid.size(), 0);
   if (grid.empty()) return Status::Success;
-  // 1. Free map padded with a blocked border as wide as the largest shape (outside = blocked).
-  const int pad = library.max_extent();
+  // 1. Free map padded with a blocked border as wide as the largest shape (outside = blocked), and per
+  //    padded cell a row code: bit i = "cell (x + i, y) is free", i < extent (<= 64).
+  const int ext = library.max_extent();
+  const int pad = ext;
   const int pw = w + 2 * pad, ph = h + 2 * pad;
   std::vector<std::uint8_t> freec(static_cast<std::size_t>(pw) * ph, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) freec[static_cast<std::size_t>(y + pad) * pw + x + pad] = grid.is_free(x, y, unknown_is_free);
-  // 2. Each oriented shape at each placement that overlaps the grid: check constraints, mark '.' cells.
-  std::vector<int> need_blocked, need_free, pocket;  // offsets within the padded map
+  std::vector<std::uint64_t> code(freec.size(), 0);
+  for (int y = 0; y < ph; ++y) {
+    const std::uint8_t* row = freec.data() + static_cast<std::size_t>(y) * pw;
+    std::uint64_t* crow = code.data() + static_cast<std::size_t>(y) * pw;
+    std::uint64_t c = 0;
+    for (int x = pw - 1; x >= 0; --x) {  // c = bits of row[x .. x + ext - 1]
+      c = (c << 1) | row[x];
+      if (ext < 64) c &= (std::uint64_t{1} << ext) - 1;
+      crow[x] = c;
+    }
+  }
+  // 2. Each oriented shape at each placement overlapping the grid: one mask-and-compare per shape row
+  //    (care = bits of '#', '.', '_'; want = bits of '.', '_'); a match marks the shape's '.' cells.
+  std::vector<std::uint64_t> care, want, pocket;
   for (const ConcaveShape& s : library.shapes()) {
-    need_blocked.clear();
-    need_free.clear();
-    pocket.clear();
+    care.assign(s.height, 0);
+    want.assign(s.height, 0);
+    pocket.assign(s.height, 0);
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
         const char c = s.cells[static_cast<std::size_t>(y) * s.width + x];
-        const int off = y * pw + x;
-        if (c == '#') need_blocked.push_back(off);
-        if (c == '.' || c == '_') need_free.push_back(off);
-        if (c == '.') pocket.push_back(off);
+        const std::uint64_t bit = std::uint64_t{1} << x;
+        if (c != '?') care[y] |= bit;
+        if (c == '.' || c == '_') want[y] |= bit;
+        if (c == '.') pocket[y] |= bit;
       }
     for (int oy = pad - s.height + 1; oy < pad + h; ++oy) {
       for (int ox = pad - s.width + 1; ox < pad + w; ++ox) {
-        const int base = oy * pw + ox;
+        const std::uint64_t* c0 = code.data() + static_cast<std::size_t>(oy) * pw + ox;
         bool ok = true;
-        for (int off : need_free)
-          if (!freec[base + off]) {
-            ok = false;
-            break;
-          }
+        for (int r = 0; r < s.height && ok; ++r) ok = (c0[static_cast<std::size_t>(r) * pw] & care[r]) == want[r];
         if (!ok) continue;
-        for (int off : need_blocked)
-          if (freec[base + off]) {
-            ok = false;
-            break;
-          }
-        if (!ok) continue;
-        for (int off : pocket) {
-          const int p = base + off;
-          const int py = p / pw, px = p - py * pw;
-          mask[static_cast<std::size_t>(py - pad) * w + (px - pad)] = 1;  // free => inside the grid
-        }
+        for (int r = 0; r < s.height; ++r)
+          for (int x = 0; x < s.width; ++x)
+            if (pocket[r] >> x & 1u)  // a free cell, hence inside the grid
+              mask[static_cast<std::size_t>(oy + r - pad) * w + (ox + x - pad)] = 1;
       }
     }
   }

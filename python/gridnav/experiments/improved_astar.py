@@ -35,8 +35,9 @@ START = (2, 32)
 GOAL = (32, 2)
 DENSITIES = (10, 20)
 FIXED_MAPS = {10: "seed001/astar35_10.map", 20: "seed001/astar35_20.map"}
-ALGORITHMS = ("classic", "a24", "improved")
-LABELS = {"classic": "Traditional A* (8-nbr)", "a24": "24-Neighbourhood A*", "improved": "Improved A*"}
+ALGORITHMS = ("classic", "a24", "improved", "a24_dynamic", "a24_concave")
+LABELS = {"classic": "Traditional A* (8-nbr)", "a24": "24-Neighbourhood A*", "improved": "Improved A*",
+          "a24_dynamic": "ablation: 24-nbr + L(d) only", "a24_concave": "ablation: 24-nbr + concave only"}
 
 #: The paper's table, transcribed (labelled as the paper's in every output).
 PAPER_TABLE: Tuple[Dict[str, Any], ...] = (
@@ -52,16 +53,21 @@ PAPER_TABLE: Tuple[Dict[str, Any], ...] = (
          opt_length=2.8, opt_expansions=70.9, opt_time=6.6, opt_angle=82.2),
 )
 
-METRICS = ("length", "expansions", "time_ms", "turning_angle_deg", "turns")
+METRICS = ("length", "expansions", "time_ms", "search_ms", "detect_ms", "turning_angle_deg", "turns")
 
 
-def planners(classic_heuristic: str = "euclidean") -> Dict[str, Any]:
-    """The three planners of the comparison (classic A* uses the paper's Euclidean h by default)."""
-    return {
+def planners(classic_heuristic: str = "euclidean", ablations: bool = False) -> Dict[str, Any]:
+    """The three planners of the comparison (classic A* uses the paper's Euclidean h by default), and with
+    `ablations` the improved A* with only one of its two search ingredients."""
+    out: Dict[str, Any] = {
         "classic": AStar(neighborhood=8, heuristic=classic_heuristic),
         "a24": ImprovedAStar(dynamic_weight=False, concave=False),
         "improved": ImprovedAStar(),
     }
+    if ablations:
+        out["a24_dynamic"] = ImprovedAStar(concave=False)
+        out["a24_concave"] = ImprovedAStar(dynamic_weight=False)
+    return out
 
 
 def random_map(seed: int, density: int, size: int = SIZE, max_tries: int = 1000) -> Tuple[np.ndarray, int]:
@@ -136,20 +142,29 @@ def map_text(occ: np.ndarray) -> str:
     return f"type octile\nheight {h}\nwidth {w}\nmap\n" + "\n".join(rows) + "\n"
 
 
-def _row(source: str, density: int, seed: Optional[int], name: str, planner: Any, grid: _core.Grid) -> Dict[str, Any]:
-    r = planner.plan(grid, START, GOAL)
-    detect_ms = getattr(planner, "last_detect_time_s", 0.0) * 1e3
+def _row(source: str, density: int, seed: Optional[int], name: str, planner: Any, grid: _core.Grid,
+         repeats: int = 3) -> Dict[str, Any]:
+    # Timing: the fastest of `repeats` runs, each on a fresh copy of the grid (so the improved planner
+    # recomputes its concave mask every time: detection is charged to every query).
+    best = None
+    for _ in range(repeats):
+        g = _core.Grid(grid.occupied)  # a new grid: new revision, so no cached mask
+        r = planner.plan(g, START, GOAL)
+        det = getattr(planner, "last_detect_time_s", 0.0)
+        if best is None or r.time_s < best[1]:
+            best = (r, r.time_s, det)
+    r, t, det = best
     return dict(source=source, density=density, seed=seed, algorithm=name, found=bool(r.found),
-                length=r.length, cost=r.cost, expansions=int(r.expansions), time_ms=r.time_s * 1e3,
-                detect_ms=detect_ms, turning_angle_deg=r.turning_angle_deg, turns=int(r.turns),
-                nodes=int(r.nodes))
+                length=r.length, cost=r.cost, expansions=int(r.expansions), time_ms=t * 1e3,
+                search_ms=(t - det) * 1e3, detect_ms=det * 1e3, turning_angle_deg=r.turning_angle_deg,
+                turns=int(r.turns), nodes=int(r.nodes))
 
 
-def _random_rows(args: Tuple[int, int, str]) -> List[Dict[str, Any]]:
-    seed, density, heur = args
+def _random_rows(args: Tuple[int, int, str, bool]) -> List[Dict[str, Any]]:
+    seed, density, heur, abl = args
     occ, _ = random_map(seed, density)
     grid = _core.Grid(occ)
-    return [_row("random", density, seed, n, p, grid) for n, p in planners(heur).items()]
+    return [_row("random", density, seed, n, p, grid) for n, p in planners(heur, abl).items()]
 
 
 def fixed_grid(density: int) -> _core.Grid:
@@ -168,7 +183,7 @@ def _summarise(rows: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
             if not sel:
                 continue
             s: Dict[str, Any] = dict(source=source, density=density, algorithm=alg, maps=len(sel))
-            for m in METRICS + ("detect_ms",):
+            for m in METRICS:
                 vals = [float(r[m]) for r in sel]
                 s[m] = statistics.fmean(vals)
                 s[m + "_sd"] = statistics.pstdev(vals) if len(vals) > 1 else 0.0
@@ -177,7 +192,7 @@ def _summarise(rows: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
         base = means.get("classic")
         for alg, s in means.items():
             for m, key in (("length", "opt_length"), ("expansions", "opt_expansions"), ("time_ms", "opt_time"),
-                           ("turning_angle_deg", "opt_angle")):
+                           ("search_ms", "opt_search_time"), ("turning_angle_deg", "opt_angle")):
                 s[key] = None if alg == "classic" or not base or base[m] == 0 else 100.0 * (base[m] - s[m]) / base[m]
     return out
 
@@ -200,7 +215,8 @@ def _criteria(summary: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
 
 
 def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 1,
-        densities: Sequence[int] = DENSITIES, classic_heuristic: str = "euclidean") -> Dict[str, Any]:
+        densities: Sequence[int] = DENSITIES, classic_heuristic: str = "euclidean",
+        ablations: bool = True) -> Dict[str, Any]:
     """Runs the experiment. Returns dict(rows=per-map rows, summary=means/sd + optimization %,
     paper=PAPER_TABLE rows, criteria=the issue's done-when checks, settings=...).
 
@@ -210,8 +226,11 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
         jobs: worker processes for the random maps (1 = in this process).
         densities: obstacle densities in percent (10 and/or 20).
         classic_heuristic: h of the classic 8-neighbour A* ("euclidean" as in the paper, or "octile").
+        ablations: also run 24-neighbour A* with only L(d) and with only the concave penalty.
     """
     quick = check_bool(quick, "quick")
+    ablations = check_bool(ablations, "ablations")
+    classic_heuristic = check_choice(classic_heuristic, "classic_heuristic", {"euclidean", "octile"})
     jobs = check_int(jobs, "jobs", minimum=1)
     seeds = list(range(10 if quick else 100)) if seeds is None else [check_int(s, "seeds") for s in seeds]
     dens = [check_choice(check_int(d, "densities"), "densities", set(DENSITIES)) for d in densities]
@@ -220,8 +239,8 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
     rows: List[Dict[str, Any]] = []
     for d in dens:
         grid = fixed_grid(d)
-        rows += [_row("fixed", d, None, n, p, grid) for n, p in planners(classic_heuristic).items()]
-    tasks = [(s, d, classic_heuristic) for d in dens for s in seeds]
+        rows += [_row("fixed", d, None, n, p, grid) for n, p in planners(classic_heuristic, ablations).items()]
+    tasks = [(s, d, classic_heuristic, ablations) for d in dens for s in seeds]
     if jobs > 1 and len(tasks) > 1:
         with ProcessPoolExecutor(max_workers=jobs) as ex:
             for chunk in ex.map(_random_rows, tasks, chunksize=max(1, len(tasks) // (4 * jobs))):
@@ -233,7 +252,8 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
     return dict(rows=rows, summary=summary, paper=[dict(p) for p in PAPER_TABLE if p["density"] in dens],
                 criteria=_criteria(summary),
                 settings=dict(size=SIZE, start=START, goal=GOAL, seeds=len(seeds), densities=dens,
-                              classic_heuristic=classic_heuristic, beta=0.5, sigma=10.0, window=7))
+                              classic_heuristic=classic_heuristic, ablations=ablations, beta=0.5, sigma=10.0,
+                              window=7))
 
 
 def _f(v: Any, nd: int = 1) -> str:
@@ -251,10 +271,13 @@ def markdown_table(result: Dict[str, Any]) -> str:
     out.write(f"Seed 001 (improved A*): {st['size']}x{st['size']} grids, start {tuple(st['start'])}, goal "
               f"{tuple(st['goal'])}, {st['seeds']} random maps per density; classic A* h = "
               f"{st['classic_heuristic']}. Optimization % = (classic - algorithm) / classic x 100 "
-              "(of the means). Time = search wall-clock (improved A*: includes the concave detector).\n\n")
-    out.write("| Source | Algorithm | Obstacles | Maps | Path length | Searched nodes | Time (ms) | "
-              "Turning angle (°) | Turns | Opt. length % | Opt. nodes % | Opt. time % | Opt. angle % |\n")
-    out.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+              "(of the means). Searched nodes = expansions. Time = wall-clock per query (fastest of 3), "
+              "the improved A*'s including its concave detector (column Detector); Opt. time % on that total, "
+              "Opt. search % on the search alone.\n\n")
+    out.write("| Source | Algorithm | Obstacles | Maps | Path length | Searched nodes | Time (ms) | Detector (ms) | "
+              "Turning angle (°) | Turns | Opt. length % | Opt. nodes % | Opt. time % | Opt. search % | "
+              "Opt. angle % |\n")
+    out.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     for s in result["summary"]:
         sd = s["source"] == "random"
 
@@ -263,12 +286,13 @@ def markdown_table(result: Dict[str, Any]) -> str:
 
         src = "ours, random" if sd else "ours, fixed map"
         out.write(f"| {src} | {LABELS[s['algorithm']]} | {s['density']}% | {s['maps']} | {cell('length', 2)} | "
-                  f"{cell('expansions')} | {cell('time_ms', 3)} | {cell('turning_angle_deg')} | {cell('turns')} | "
-                  f"{_f(s['opt_length'])} | {_f(s['opt_expansions'])} | {_f(s['opt_time'])} | {_f(s['opt_angle'])} |\n")
+                  f"{cell('expansions')} | {cell('time_ms', 3)} | {cell('detect_ms', 3)} | {cell('turning_angle_deg')} | "
+                  f"{cell('turns')} | {_f(s['opt_length'])} | {_f(s['opt_expansions'])} | {_f(s['opt_time'])} | "
+                  f"{_f(s['opt_search_time'])} | {_f(s['opt_angle'])} |\n")
     for p in result["paper"]:
         out.write(f"| **paper's** | {LABELS[p['algorithm']]} | {p['density']}% | ? | {p['length']:.1f} | "
-                  f"{p['expansions']} | {p['time_s'] * 1e3:.0f} | {p['turning_angle_deg']:.1f} | — | "
-                  f"{_f(p.get('opt_length'))} | {_f(p.get('opt_expansions'))} | {_f(p.get('opt_time'))} | "
+                  f"{p['expansions']} | {p['time_s'] * 1e3:.0f} | — | {p['turning_angle_deg']:.1f} | — | "
+                  f"{_f(p.get('opt_length'))} | {_f(p.get('opt_expansions'))} | {_f(p.get('opt_time'))} | — | "
                   f"{_f(p.get('opt_angle'))} |\n")
     if result["criteria"]:
         out.write("\nIssue's done-when (improved vs classic A*, random maps, ratio of means):\n\n")
