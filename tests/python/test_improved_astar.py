@@ -32,9 +32,9 @@ def test_u_pocket_every_orientation(k):
     occ = np.rot90(occ_from(U_DOWN), k)
     mask = gridnav.detect_concave(gridnav.Grid(occ))
     assert mask.shape == occ.shape and mask.dtype == bool
-    assert mask.sum() == 4
-    assert np.array_equal(np.argwhere(mask), np.argwhere(np.rot90(occ_from(U_DOWN), k) * 0 + np.rot90(
-        gridnav.detect_concave(gridnav.Grid(occ_from(U_DOWN))), k)))
+    interior = np.zeros((5, 8), dtype=bool)
+    interior[2:4, 3:5] = True
+    assert np.array_equal(mask, np.rot90(interior, k))
     assert not (mask & occ).any()
 
 
