@@ -263,3 +263,22 @@ def test_cli_experiment_quick(tmp_path):
                         "--seeds", "2"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "improved_astar.md").exists() and (tmp_path / "improved_astar_paths.png").exists()
+
+
+def test_unknown_cells_count_as_blocked_unless_told():
+    occ = occ_from(U_DOWN)
+    unknown = np.zeros_like(occ)
+    unknown[1, 2:6] = True  # the U's back wall is unknown instead of blocked
+    occ2 = occ.copy()
+    occ2[1, 2:6] = False
+    g = gridnav.Grid(occ2, unknown=unknown)
+    assert gridnav.detect_concave(g).sum() == 4
+    assert gridnav.detect_concave(g, unknown_is_free=True).sum() == 0
+
+
+def test_experiment_jobs_match_serial():
+    a = ia.run(seeds=range(2), densities=[20], jobs=1, ablations=False)
+    b = ia.run(seeds=range(2), densities=[20], jobs=2, ablations=False)
+    key = ("source", "seed", "algorithm", "expansions", "length", "turning_angle_deg")
+    assert [tuple(r[k] for k in key) for r in a["rows"]] == [tuple(r[k] for k in key) for r in b["rows"]]
+    assert {r["algorithm"] for r in a["rows"]} == {"classic", "a24", "improved"}
