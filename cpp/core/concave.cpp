@@ -288,7 +288,7 @@ Status ConcaveLibrary::parse(const char* text, std::size_t size, ConcaveLibrary&
   ConcaveShape cur;
   bool in_shape = false;
   int shape_line = 0;
-  auto close_shape = [&](int line) -> bool {
+  auto close_shape = [&]() -> bool {
     if (!in_shape) return true;
     in_shape = false;
     if (cur.height == 0) {
@@ -299,7 +299,6 @@ Status ConcaveLibrary::parse(const char* text, std::size_t size, ConcaveLibrary&
       set_err(err, shape_line, "shape '%s' has no pocket cell '.'", cur.name);
       return false;
     }
-    (void)line;
     cur.base = static_cast<int>(lib.base_.size());
     lib.base_.push_back(cur);
     return true;
@@ -320,11 +319,11 @@ Status ConcaveLibrary::parse(const char* text, std::size_t size, ConcaveLibrary&
     line.erase(0, lead);
     if (!line.empty() && line[0] == ';') continue;
     if (line.empty()) {
-      if (!close_shape(line_no)) return Status::ParseError;
+      if (!close_shape()) return Status::ParseError;
       continue;
     }
     if (line.compare(0, 6, "shape ") == 0 || line == "shape") {
-      if (!close_shape(line_no)) return Status::ParseError;
+      if (!close_shape()) return Status::ParseError;
       std::string name = line.size() > 6 ? line.substr(6) : std::string();
       std::size_t b = name.find_first_not_of(" \t");
       name = b == std::string::npos ? std::string() : name.substr(b);
@@ -368,7 +367,7 @@ Status ConcaveLibrary::parse(const char* text, std::size_t size, ConcaveLibrary&
     }
     cur.cells += line;
   }
-  if (!close_shape(line_no)) return Status::ParseError;
+  if (!close_shape()) return Status::ParseError;
   if (lib.base_.empty()) {
     set_err(err, 0, "the library defines no shape");
     return Status::ParseError;
