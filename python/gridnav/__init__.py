@@ -8,6 +8,7 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
+from .hho import HHO
 
 __version__ = "0.1.0"
 
@@ -17,6 +18,7 @@ __all__ = [
     "UNKNOWN",
     "AStar",
     "Grid",
+    "HHO",
     "PathMetrics",
     "PlanResult",
     "Scenario",

@@ -1,0 +1,357 @@
+// Harris Hawks Optimization path planner (Heidari et al. 2019). See include/gridnav/hho.hpp.
+#include "gridnav/hho.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "gridnav/path_metrics.hpp"
+
+namespace gridnav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+bool cell_blocked(const Grid& g, int x, int y, bool unknown_is_free) { return !g.is_free(x, y, unknown_is_free); }
+}  // namespace
+
+// ---- PRNG ---------------------------------------------------------------------------------------
+void Xoshiro256::reseed(std::uint64_t seed) {
+  std::uint64_t x = seed;
+  for (auto& w : s_) w = splitmix64(x);
+  has_spare_ = false;
+  spare_ = 0.0;
+}
+
+std::uint64_t Xoshiro256::next() {
+  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = rotl(s_[3], 45);
+  return result;
+}
+
+double Xoshiro256::normal() {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u1 = uniform();
+  while (u1 <= 0.0) u1 = uniform();  // log(0) guard
+  const double u2 = uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  spare_ = r * std::sin(2.0 * kPi * u2);
+  has_spare_ = true;
+  return r * std::cos(2.0 * kPi * u2);
+}
+
+// ---- HHO formulas ---------------------------------------------------------------------------------
+double levy_sigma(double beta) {
+  const double num = std::tgamma(1.0 + beta) * std::sin(kPi * beta / 2.0);
+  const double den = std::tgamma((1.0 + beta) / 2.0) * beta * std::pow(2.0, (beta - 1.0) / 2.0);
+  return std::pow(num / den, 1.0 / beta);
+}
+
+double levy_step(double u, double v, double beta, double scale) {
+  const double av = std::fabs(v);
+  if (av == 0.0) return 0.0;  // a zero draw has probability ~0; avoid inf
+  return scale * u * levy_sigma(beta) / std::pow(av, 1.0 / beta);
+}
+
+double escaping_energy(double e0, int t, int iterations, double energy_scale) {
+  if (iterations <= 0) return 0.0;
+  return energy_scale * e0 * (1.0 - static_cast<double>(t) / static_cast<double>(iterations));
+}
+
+// ---- exact segment traversal ----------------------------------------------------------------------
+int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free) {
+  // Shift to the corner convention: cell (x, y) spans [x, x+1) x [y, y+1).
+  const double ax = p0.x + 0.5, ay = p0.y + 0.5, bx = p1.x + 0.5, by = p1.y + 0.5;
+  int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
+  const int jx = static_cast<int>(std::floor(bx)), jy = static_cast<int>(std::floor(by));
+  const double dx = bx - ax, dy = by - ay;
+  const int sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
+  const double inf = std::numeric_limits<double>::infinity();
+  double tmx = sx > 0 ? (ix + 1 - ax) / dx : (sx < 0 ? (ax - ix) / -dx : inf);
+  double tmy = sy > 0 ? (iy + 1 - ay) / dy : (sy < 0 ? (ay - iy) / -dy : inf);
+  const double tdx = sx ? 1.0 / std::fabs(dx) : inf, tdy = sy ? 1.0 / std::fabs(dy) : inf;
+  constexpr double kEps = 1e-12;
+  int blocked = 0;
+  const int max_steps = std::abs(jx - ix) + std::abs(jy - iy) + 2;
+  for (int step = 0; step <= max_steps; ++step) {
+    blocked += cell_blocked(grid, ix, iy, unknown_is_free);
+    if (ix == jx && iy == jy) break;
+    const double tnext = tmx < tmy ? tmx : tmy;
+    if (tnext > 1.0 + kEps) break;
+    if (std::fabs(tmx - tmy) <= kEps) {
+      // Through a corner: the two cells beside it touch the segment too (no corner cutting).
+      blocked += cell_blocked(grid, ix + sx, iy, unknown_is_free);
+      blocked += cell_blocked(grid, ix, iy + sy, unknown_is_free);
+      ix += sx;
+      iy += sy;
+      tmx += tdx;
+      tmy += tdy;
+    } else if (tmx < tmy) {
+      ix += sx;
+      tmx += tdx;
+    } else {
+      iy += sy;
+      tmy += tdy;
+    }
+  }
+  return blocked;
+}
+
+// ---- planner ----------------------------------------------------------------------------------------
+Status HhoParams::validate() const {
+  if (hawks < 2 || hawks > 100000) return Status::InvalidArgument;
+  if (iterations < 1 || iterations > 10000000) return Status::InvalidArgument;
+  if (waypoints < 1 || waypoints > 10000) return Status::InvalidArgument;
+  for (double v : {segment_penalty, cell_penalty, energy_scale, jump_scale, levy_scale})
+    if (!std::isfinite(v) || v < 0.0) return Status::InvalidArgument;
+  if (!std::isfinite(levy_beta) || levy_beta <= 0.0 || levy_beta > 2.0) return Status::InvalidArgument;
+  return Status::Success;
+}
+
+HhoPlanner::HhoPlanner(const HhoParams& params) : rng_(params.seed) {
+  if (set_params(params) != Status::Success) {
+    params_ = params;
+    params_status_ = Status::InvalidArgument;
+  }
+}
+
+Status HhoPlanner::set_params(const HhoParams& params) {
+  if (params.validate() != Status::Success) return Status::InvalidArgument;
+  params_ = params;
+  params_status_ = Status::Success;
+  return Status::Success;
+}
+
+void HhoPlanner::clamp(double* x) const {
+  const std::size_t d = lb_.size();
+  for (std::size_t j = 0; j < d; ++j) {
+    if (!(x[j] >= lb_[j])) x[j] = lb_[j];  // also maps NaN to the bound
+    if (x[j] > ub_[j]) x[j] = ub_[j];
+  }
+}
+
+void HhoPlanner::decode(const double* x) {
+  const int k = params_.waypoints;
+  decoded_.resize(static_cast<std::size_t>(k) + 2);
+  decoded_[0] = start_;
+  for (int i = 0; i < k; ++i) decoded_[i + 1] = Point2{x[2 * i] + off_x_, x[2 * i + 1] + off_y_};
+  decoded_[k + 1] = goal_;
+  if (!params_.sort_waypoints) return;
+  // Insertion sort of the K interior points by their projection on start -> goal (K is small).
+  const double ux = goal_.x - start_.x, uy = goal_.y - start_.y;
+  for (int i = 2; i <= k; ++i) {
+    const Point2 p = decoded_[i];
+    const double key = (p.x - start_.x) * ux + (p.y - start_.y) * uy;
+    int j = i - 1;
+    while (j >= 1 && (decoded_[j].x - start_.x) * ux + (decoded_[j].y - start_.y) * uy > key) {
+      decoded_[j + 1] = decoded_[j];
+      --j;
+    }
+    decoded_[j + 1] = p;
+  }
+}
+
+double HhoPlanner::fitness(const double* x) {
+  ++evaluations_;
+  decode(x);
+  double len = 0.0;
+  int bad_segments = 0, bad_cells = 0;
+  for (std::size_t i = 1; i < decoded_.size(); ++i) {
+    const Point2 a = decoded_[i - 1], b = decoded_[i];
+    len += std::hypot(b.x - a.x, b.y - a.y);
+    const int c = segment_blocked_cells(*grid_, a, b, params_.unknown_is_free);
+    bad_cells += c;
+    bad_segments += c > 0;
+  }
+  return len + params_.segment_penalty * bad_segments + params_.cell_penalty * bad_cells;
+}
+
+double HhoPlanner::fitness_of(const Grid& grid, const std::vector<Point2>& polyline) const {
+  double len = 0.0;
+  int bad_segments = 0, bad_cells = 0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    len += std::hypot(polyline[i].x - polyline[i - 1].x, polyline[i].y - polyline[i - 1].y);
+    const int b = segment_blocked_cells(grid, polyline[i - 1], polyline[i], params_.unknown_is_free);
+    bad_cells += b;
+    bad_segments += b > 0;
+  }
+  return len + params_.segment_penalty * bad_segments + params_.cell_penalty * bad_cells;
+}
+
+PlanResult HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
+  PlanResult r;
+  plan(grid, start, goal, r);
+  return r;
+}
+
+void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.status = Status::NoPath;
+  out.path.clear();
+  out.waypoints.clear();
+  out.cost = 0.0;
+  out.expansions = 0;
+  out.metrics = PathMetrics{};
+  out.message.clear();
+  history_.clear();
+  best_.clear();
+  auto finish = [&](Status s, const char* msg) {
+    out.status = s;
+    if (msg) out.message = msg;
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (params_status_ != Status::Success) return finish(Status::InvalidArgument, "invalid HHO parameters");
+  const bool unk = params_.unknown_is_free;
+  if (!grid.is_free(start.x, start.y, unk)) return finish(Status::InvalidStart, "start is outside the grid or blocked");
+  if (!grid.is_free(goal.x, goal.y, unk)) return finish(Status::InvalidGoal, "goal is outside the grid or blocked");
+  start_ = Point2{static_cast<double>(start.x), static_cast<double>(start.y)};
+  goal_ = Point2{static_cast<double>(goal.x), static_cast<double>(goal.y)};
+  if (start == goal) {
+    out.waypoints.push_back(start_);
+    out.metrics = path_metrics(out.waypoints);
+    return finish(Status::Success, nullptr);
+  }
+
+  // 1. Set-up: bounds of the 2K-dimensional search space, buffers, generator.
+  grid_ = &grid;
+  rng_.reseed(params_.seed);
+  evaluations_ = 0;
+  const int n = params_.hawks, k = params_.waypoints, T = params_.iterations;
+  const std::size_t d = static_cast<std::size_t>(2 * k);
+  const double wx = grid.width() - 1.0, wy = grid.height() - 1.0;
+  off_x_ = params_.centered_frame ? wx / 2.0 : 0.0;
+  off_y_ = params_.centered_frame ? wy / 2.0 : 0.0;
+  lb_.assign(d, 0.0);
+  ub_.assign(d, 0.0);
+  for (std::size_t j = 0; j < d; ++j) {
+    lb_[j] = -(j % 2 ? off_y_ : off_x_);
+    ub_[j] = lb_[j] + (j % 2 ? wy : wx);
+  }
+  pop_.assign(static_cast<std::size_t>(n) * d, 0.0);
+  prev_.assign(pop_.size(), 0.0);
+  fit_.assign(static_cast<std::size_t>(n), 0.0);
+  rabbit_.assign(d, 0.0);
+  mean_.assign(d, 0.0);
+  y_.assign(d, 0.0);
+  z_.assign(d, 0.0);
+  history_.reserve(static_cast<std::size_t>(T));
+  double rabbit_fit = std::numeric_limits<double>::infinity();
+
+  // 2. Initial population: uniform in [LB, UB] per dimension.
+  for (int i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < d; ++j) pop_[i * d + j] = lb_[j] + rng_.uniform() * (ub_[j] - lb_[j]);
+
+  for (int t = 0; t < T; ++t) {
+    // 3. Evaluate every hawk (clamped to the bounds) and update the rabbit (best so far).
+    for (int i = 0; i < n; ++i) {
+      double* x = &pop_[i * d];
+      clamp(x);
+      fit_[i] = fitness(x);
+      if (fit_[i] < rabbit_fit) {
+        rabbit_fit = fit_[i];
+        for (std::size_t j = 0; j < d; ++j) rabbit_[j] = x[j];
+      }
+    }
+    history_.push_back(rabbit_fit);
+    // X_m(t) (eq. 2) and X_rand(t) (eq. 1) refer to the population at iteration t, before this update.
+    for (std::size_t j = 0; j < d; ++j) mean_[j] = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < d; ++j) mean_[j] += pop_[i * d + j];
+    for (std::size_t j = 0; j < d; ++j) mean_[j] /= n;
+    prev_ = pop_;
+
+    // 4. Move every hawk.
+    for (int i = 0; i < n; ++i) {
+      double* x = &pop_[i * d];
+      const double e0 = 2.0 * rng_.uniform() - 1.0;  // E0 in (-1, 1)
+      const double e = escaping_energy(e0, t, T, params_.energy_scale);
+      const double ae = std::fabs(e);
+      if (ae >= 1.0) {
+        // 4a. Exploration, eq. (1).
+        const double q = rng_.uniform();
+        if (q >= 0.5) {
+          int ri = static_cast<int>(rng_.uniform() * n);
+          if (ri >= n) ri = n - 1;
+          const double* xr = &prev_[ri * d];
+          const double r1 = rng_.uniform(), r2 = rng_.uniform();
+          for (std::size_t j = 0; j < d; ++j) x[j] = xr[j] - r1 * std::fabs(xr[j] - 2.0 * r2 * x[j]);
+        } else {
+          const double r3 = rng_.uniform(), r4 = rng_.uniform();
+          for (std::size_t j = 0; j < d; ++j)
+            x[j] = (rabbit_[j] - mean_[j]) - r3 * (lb_[j] + r4 * (ub_[j] - lb_[j]));
+        }
+        continue;
+      }
+      // 4b. Exploitation.
+      const double r = rng_.uniform();
+      if (r >= 0.5 && ae < 0.5) {
+        // Hard besiege, eq. (6).
+        for (std::size_t j = 0; j < d; ++j) x[j] = rabbit_[j] - e * std::fabs(rabbit_[j] - x[j]);
+      } else if (r >= 0.5) {
+        // Soft besiege, eqs. (4)-(5).
+        const double jmp = jump_strength(rng_.uniform(), params_.jump_scale);
+        for (std::size_t j = 0; j < d; ++j) x[j] = (rabbit_[j] - x[j]) - e * std::fabs(jmp * rabbit_[j] - x[j]);
+      } else {
+        // Progressive rapid dives: soft (eqs. 7-10, around X) or hard (eqs. 11-13, around X_m).
+        const double jmp = jump_strength(rng_.uniform(), params_.jump_scale);
+        const double* ref = ae >= 0.5 ? x : mean_.data();
+        for (std::size_t j = 0; j < d; ++j) y_[j] = rabbit_[j] - e * std::fabs(jmp * rabbit_[j] - ref[j]);
+        clamp(y_.data());
+        const double fy = fitness(y_.data());
+        if (fy < fit_[i]) {
+          for (std::size_t j = 0; j < d; ++j) x[j] = y_[j];
+          continue;
+        }
+        for (std::size_t j = 0; j < d; ++j) {
+          const double s = rng_.uniform();
+          const double u = rng_.normal(), v = rng_.normal();
+          z_[j] = y_[j] + s * levy_step(u, v, params_.levy_beta, params_.levy_scale);
+        }
+        clamp(z_.data());
+        const double fz = fitness(z_.data());
+        if (fz < fit_[i])
+          for (std::size_t j = 0; j < d; ++j) x[j] = z_[j];
+      }
+    }
+  }
+
+  // 5. The rabbit is the answer; it is a path only if no segment sweeps a blocked cell.
+  out.expansions = evaluations_;
+  decode(rabbit_.data());
+  out.waypoints = decoded_;
+  int blocked = 0;
+  for (std::size_t i = 1; i < out.waypoints.size(); ++i)
+    blocked += segment_blocked_cells(grid, out.waypoints[i - 1], out.waypoints[i], unk);
+  grid_ = nullptr;
+  best_ = out.waypoints;
+  if (blocked > 0) {
+    out.waypoints.clear();
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "best HHO path sweeps %d blocked cell(s) (fitness %.3f)", blocked, rabbit_fit);
+    out.message = buf;
+    return finish(Status::NoPath, nullptr);
+  }
+  out.metrics = path_metrics(out.waypoints);
+  out.cost = out.metrics.length;
+  finish(Status::Success, nullptr);
+}
+
+}  // namespace gridnav

@@ -1,0 +1,81 @@
+// Bindings for include/gridnav/hho.hpp.
+#include "bindings.hpp"
+#include "gridnav/hho.hpp"
+
+namespace gridnav_py {
+using namespace gridnav;
+
+void bind_hho(py::module_& m) {
+  py::class_<HhoParams>(m, "HhoParams", "Parameters of the Harris Hawks Optimization planner.")
+      .def(py::init<>())
+      .def_readwrite("hawks", &HhoParams::hawks)
+      .def_readwrite("iterations", &HhoParams::iterations)
+      .def_readwrite("waypoints", &HhoParams::waypoints)
+      .def_readwrite("segment_penalty", &HhoParams::segment_penalty)
+      .def_readwrite("cell_penalty", &HhoParams::cell_penalty)
+      .def_readwrite("energy_scale", &HhoParams::energy_scale)
+      .def_readwrite("jump_scale", &HhoParams::jump_scale)
+      .def_readwrite("levy_beta", &HhoParams::levy_beta)
+      .def_readwrite("levy_scale", &HhoParams::levy_scale)
+      .def_readwrite("centered_frame", &HhoParams::centered_frame)
+      .def_readwrite("sort_waypoints", &HhoParams::sort_waypoints)
+      .def_readwrite("seed", &HhoParams::seed)
+      .def_readwrite("unknown_is_free", &HhoParams::unknown_is_free)
+      .def("validate", &HhoParams::validate);
+
+  py::class_<HhoPlanner>(m, "HhoPlanner")
+      .def(py::init<const HhoParams&>(), py::arg("params"))
+      .def("set_params", &HhoPlanner::set_params)
+      .def_property_readonly("params", &HhoPlanner::params)
+      .def(
+          "plan",
+          [](HhoPlanner& p, const Grid& g, int sx, int sy, int gx, int gy) {
+            PlanResult r;
+            {
+              py::gil_scoped_release release;
+              p.plan(g, Cell2{sx, sy}, Cell2{gx, gy}, r);
+            }
+            return r;
+          },
+          py::arg("grid"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"))
+      .def_property_readonly(
+          "history",
+          [](const HhoPlanner& p) {
+            const auto& h = p.history();
+            py::array_t<double> a(static_cast<py::ssize_t>(h.size()));
+            for (std::size_t i = 0; i < h.size(); ++i) a.mutable_data()[i] = h[i];
+            return a;
+          },
+          "best fitness after each iteration of the last plan (cells)")
+      .def_property_readonly(
+          "best_polyline", [](const HhoPlanner& p) { return points_to_array(p.best_polyline()); },
+          "best polyline of the last plan (start, waypoints, goal), also when it collides")
+      .def(
+          "fitness_of",
+          [](const HhoPlanner& p, const Grid& g, py::array_t<double, py::array::c_style | py::array::forcecast> xy) {
+            if (xy.ndim() != 2 || xy.shape(1) != 2) throw py::value_error("polyline must be an (N, 2) array");
+            std::vector<Point2> pts(static_cast<std::size_t>(xy.shape(0)));
+            for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = Point2{xy.at(i, 0), xy.at(i, 1)};
+            return p.fitness_of(g, pts);
+          },
+          py::arg("grid"), py::arg("polyline"));
+
+  py::class_<Xoshiro256>(m, "Xoshiro256", "The HHO planner's random generator (xoshiro256** seeded by splitmix64).")
+      .def(py::init<std::uint64_t>(), py::arg("seed") = 0)
+      .def("next", &Xoshiro256::next)
+      .def("uniform", &Xoshiro256::uniform)
+      .def("normal", &Xoshiro256::normal);
+  m.def("levy_sigma", &levy_sigma, py::arg("beta") = 1.5);
+  m.def("levy_step", &levy_step, py::arg("u"), py::arg("v"), py::arg("beta") = 1.5, py::arg("scale") = 0.01);
+  m.def("escaping_energy", &escaping_energy, py::arg("e0"), py::arg("t"), py::arg("iterations"),
+        py::arg("energy_scale") = 2.0);
+  m.def("jump_strength", &jump_strength, py::arg("r5"), py::arg("jump_scale") = 2.0);
+  m.def(
+      "segment_blocked_cells",
+      [](const Grid& g, double x0, double y0, double x1, double y1, bool unk) {
+        return segment_blocked_cells(g, Point2{x0, y0}, Point2{x1, y1}, unk);
+      },
+      py::arg("grid"), py::arg("x0"), py::arg("y0"), py::arg("x1"), py::arg("y1"), py::arg("unknown_is_free") = false);
+}
+
+}  // namespace gridnav_py

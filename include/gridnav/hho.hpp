@@ -1,0 +1,125 @@
+#pragma once
+/// \file hho.hpp
+/// Harris Hawks Optimization (Heidari et al. 2019, "Harris hawks optimization: Algorithm and
+/// applications", FGCS 97) as a global path planner: a hawk is K intermediate waypoints between
+/// start and goal; the fitness is the polyline length plus a penalty for segments that sweep blocked
+/// cells. Seeded (own xoshiro256** generator), no exceptions, buffers reused across queries.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "gridnav/grid.hpp"
+#include "gridnav/search.hpp"
+#include "gridnav/status.hpp"
+
+namespace gridnav {
+
+/// xoshiro256** (Blackman & Vigna 2018) seeded through splitmix64: small, fast, reproducible on every
+/// platform (no std::random_device, no libstdc++ distribution whose output varies between versions).
+class Xoshiro256 {
+ public:
+  /// Seeds the four state words from `seed` with splitmix64.
+  explicit Xoshiro256(std::uint64_t seed = 0) { reseed(seed); }
+  /// Restarts the sequence from `seed`.
+  void reseed(std::uint64_t seed);
+  /// Next raw 64-bit output.
+  std::uint64_t next();
+  /// Uniform double in [0, 1) (53 random bits).
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  /// Standard normal deviate (Box-Muller, both values of a pair used in turn).
+  double normal();
+
+ private:
+  std::uint64_t s_[4] = {0, 0, 0, 0};
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+/// Mantegna's sigma for a Levy step of exponent beta, HHO eq. (9):
+/// sigma = (Gamma(1+beta) sin(pi beta / 2) / (Gamma((1+beta)/2) beta 2^((beta-1)/2)))^(1/beta).
+double levy_sigma(double beta);
+/// Levy flight LF = scale * u * sigma / |v|^(1/beta) for given standard-normal draws u, v, HHO eq. (9)
+/// (scale = 0.01 in the paper).
+double levy_step(double u, double v, double beta, double scale = 0.01);
+/// Escaping energy E = energy_scale * E0 * (1 - t / T), HHO eq. (3) (energy_scale = 2 in the paper);
+/// `t` is the 0-based iteration, `iterations` is T.
+double escaping_energy(double e0, int t, int iterations, double energy_scale = 2.0);
+/// Jump strength J = jump_scale * (1 - r5), r5 uniform in (0, 1), HHO eq. (4) (jump_scale = 2 in the paper).
+inline double jump_strength(double r5, double jump_scale = 2.0) { return jump_scale * (1.0 - r5); }
+
+/// Number of blocked cells that the segment p0 -> p1 sweeps. Points are continuous cell coordinates in the
+/// path convention (integer values are cell centres: cell (x, y) covers [x-0.5, x+0.5] x [y-0.5, y+0.5]).
+/// Exact grid traversal (Amanatides & Woo 1987); where the segment passes exactly through a cell corner,
+/// both cells beside the corner count (no corner cutting). Cells outside the grid count as blocked.
+int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free = false);
+
+/// Parameters of the HHO planner (defaults: the optimised-DWA paper's 50 hawks, 200 iterations).
+struct HhoParams {
+  int hawks = 50;                  ///< population size N (paper: "particle number" 50)
+  int iterations = 200;            ///< T, maximum iterations (paper: N_max = 200)
+  int waypoints = 6;               ///< K, intermediate waypoints per hawk (dimension 2K)
+  double segment_penalty = 100.0;  ///< fitness added per segment that sweeps a blocked cell, cells
+  double cell_penalty = 10.0;      ///< fitness added per blocked cell swept (gives a gradient out of walls), cells
+  double energy_scale = 2.0;       ///< beta1 of the paper read as the 2 in E = 2 E0 (1 - t/T), eq. (3)
+  double jump_scale = 2.0;         ///< beta2 of the paper read as the 2 in J = 2 (1 - r5), eq. (4)
+  double levy_beta = 1.5;          ///< Levy exponent beta of eq. (9)
+  double levy_scale = 0.01;        ///< the 0.01 of eq. (9)
+  bool centered_frame = true;      ///< search in coordinates relative to the map centre (bounds +-(W-1)/2), so
+                                   ///< eq. (1)'s LB + r4 (UB - LB) term and J * X_rabbit act as on the paper's
+                                   ///< zero-centred benchmarks; false = raw cell coordinates [0, W-1]
+  bool sort_waypoints = true;      ///< decode a hawk by ordering its waypoints along start -> goal (their projection
+                                   ///< on that axis), so the order is not a search dimension; false = as stored
+  std::uint64_t seed = 0;          ///< PRNG seed; the same seed gives the same result
+  bool unknown_is_free = false;    ///< plan through unknown cells
+
+  /// InvalidArgument when a value is out of range (hawks < 2, iterations < 1, waypoints < 1, NaN...).
+  Status validate() const;
+};
+
+/// HHO global planner. plan() fills PlanResult::waypoints (start, K waypoints, goal, in continuous cell
+/// coordinates, integer = cell centre), `expansions` = fitness evaluations, `cost` = metrics.length (cells).
+/// Success only when every segment is collision-free; otherwise NoPath and empty waypoints.
+/// Not thread-safe: use one planner per thread.
+class HhoPlanner {
+ public:
+  HhoPlanner() : HhoPlanner(HhoParams{}) {}
+  /// Creates a planner; if params are invalid, every plan() returns InvalidArgument.
+  explicit HhoPlanner(const HhoParams& params);
+  /// Replaces the parameters; returns InvalidArgument (and keeps the old ones) when invalid.
+  Status set_params(const HhoParams& params);
+  const HhoParams& params() const { return params_; }
+
+  /// Plans from start to goal (cells).
+  PlanResult plan(const Grid& grid, Cell2 start, Cell2 goal);
+  /// As plan(), writing into `out` so its vectors' capacity is reused.
+  void plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out);
+
+  /// Best (rabbit) fitness after each iteration of the last plan() (T values, non-increasing), cells.
+  const std::vector<double>& history() const { return history_; }
+  /// Best polyline of the last plan() (start, K waypoints, goal), also when it collides (then not a path).
+  const std::vector<Point2>& best_polyline() const { return best_; }
+  /// Fitness of a full polyline (start, waypoints..., goal) on `grid`: length + penalties, cells.
+  double fitness_of(const Grid& grid, const std::vector<Point2>& polyline) const;
+
+ private:
+  double fitness(const double* x);  // x: 2K coordinates of one hawk; uses grid_/start_/goal_
+  void clamp(double* x) const;
+  void decode(const double* x);  // fills decoded_
+
+  HhoParams params_;
+  Status params_status_ = Status::Success;
+  Xoshiro256 rng_;
+  const Grid* grid_ = nullptr;
+  Point2 start_{}, goal_{};
+  std::uint64_t evaluations_ = 0;
+  // Population (N x 2K), fitness, rabbit, mean and the dive candidates; reserved once per size.
+  std::vector<double> pop_, prev_, fit_, rabbit_, mean_, y_, z_, lb_, ub_;
+  double off_x_ = 0, off_y_ = 0;  // frame offset: cell coordinate = search coordinate + offset
+  std::vector<double> history_;
+  std::vector<Point2> best_;
+  std::vector<Point2> decoded_;  // one decoded polyline (start, waypoints, goal)
+  std::vector<double> keys_;
+};
+
+}  // namespace gridnav

@@ -1,0 +1,111 @@
+"""Harris Hawks Optimization (Heidari et al. 2019) as a global path planner (the optimised-DWA paper's baseline)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._validate import check_bool, check_cell, check_grid, check_int, check_real
+
+
+class HHO:
+    """Harris Hawks Optimization path planner.
+
+    A hawk is ``waypoints`` intermediate points (continuous cell coordinates, an integer value is a
+    cell centre) between start and goal. The fitness is the polyline length plus ``segment_penalty`` per
+    segment that sweeps a blocked cell plus ``cell_penalty`` per blocked cell swept (exact grid
+    traversal). The result is a path only when every segment is collision-free.
+
+    Args:
+        hawks: population size N (the paper: 50).
+        iterations: T, number of iterations (the paper: 200).
+        waypoints: K, intermediate waypoints per hawk.
+        seed: seed of the planner's own xoshiro256** generator; the same seed gives the same path.
+        segment_penalty: fitness per colliding segment (cells).
+        cell_penalty: fitness per blocked cell swept (cells).
+        energy_scale: the 2 in E = 2 E0 (1 - t/T) (our reading of the paper's beta1 = 2).
+        jump_scale: the 2 in J = 2 (1 - r5) (our reading of the paper's beta2 = 2).
+        levy_beta: exponent of the Levy flight (1.5 in HHO).
+        levy_scale: the 0.01 factor of the Levy flight.
+        centered_frame: search in coordinates relative to the map centre (see docs/hho.md).
+        sort_waypoints: decode a hawk by ordering its waypoints along start -> goal (see docs/hho.md).
+        unknown_is_free: plan through unknown cells.
+
+    ``plan()`` returns a ``PlanResult`` whose ``path`` is an (N, 2) float array (start, K waypoints,
+    goal) and whose ``expansions`` counts fitness evaluations. ``history`` holds the best fitness
+    after each iteration of the last query. Use one object per thread.
+    """
+
+    def __init__(self, hawks: int = 50, iterations: int = 200, waypoints: int = 6, seed: int = 0,
+                 segment_penalty: float = 100.0, cell_penalty: float = 10.0, energy_scale: float = 2.0,
+                 jump_scale: float = 2.0, levy_beta: float = 1.5, levy_scale: float = 0.01,
+                 centered_frame: bool = True, sort_waypoints: bool = True, unknown_is_free: bool = False):
+        p = _core.HhoParams()
+        p.hawks = check_int(hawks, "hawks", minimum=2, maximum=100000)
+        p.iterations = check_int(iterations, "iterations", minimum=1, maximum=10_000_000)
+        p.waypoints = check_int(waypoints, "waypoints", minimum=1, maximum=10000)
+        p.seed = check_int(seed, "seed", minimum=0, maximum=2**64 - 1)
+        p.segment_penalty = check_real(segment_penalty, "segment_penalty", minimum=0.0)
+        p.cell_penalty = check_real(cell_penalty, "cell_penalty", minimum=0.0)
+        p.energy_scale = check_real(energy_scale, "energy_scale", minimum=0.0)
+        p.jump_scale = check_real(jump_scale, "jump_scale", minimum=0.0)
+        p.levy_beta = check_real(levy_beta, "levy_beta", minimum=0.0, strict=True, maximum=2.0)
+        p.levy_scale = check_real(levy_scale, "levy_scale", minimum=0.0)
+        p.centered_frame = check_bool(centered_frame, "centered_frame")
+        p.sort_waypoints = check_bool(sort_waypoints, "sort_waypoints")
+        p.unknown_is_free = check_bool(unknown_is_free, "unknown_is_free")
+        self._planner = _core.HhoPlanner(p)
+
+    @property
+    def params(self) -> "_core.HhoParams":
+        return self._planner.params
+
+    @property
+    def history(self) -> np.ndarray:
+        """Best (rabbit) fitness after each iteration of the last ``plan()``, cells (non-increasing)."""
+        return self._planner.history
+
+    @property
+    def best_polyline(self) -> np.ndarray:
+        """Best polyline of the last ``plan()`` (start, waypoints, goal), also when it collides."""
+        return self._planner.best_polyline
+
+    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
+        """Plans from ``start`` to ``goal``, both (x, y) cells. Bad endpoints give a status, not an exception."""
+        check_grid(grid)
+        sx, sy = check_cell(start, "start")
+        gx, gy = check_cell(goal, "goal")
+        return self._planner.plan(grid, sx, sy, gx, gy)
+
+    def fitness(self, grid: _core.Grid, polyline: Any) -> float:
+        """The HHO fitness (length + penalties, cells) of an (N, 2) polyline in cell coordinates."""
+        check_grid(grid)
+        arr = np.asarray(polyline, dtype=np.float64)
+        if arr.ndim != 2 or arr.shape[1] != 2:
+            raise ValueError(f"polyline must have shape (N, 2), got {arr.shape}")
+        return self._planner.fitness_of(grid, np.ascontiguousarray(arr))
+
+    def __repr__(self) -> str:
+        p = self.params
+        return (f"HHO(hawks={p.hawks}, iterations={p.iterations}, waypoints={p.waypoints}, seed={p.seed}, "
+                f"segment_penalty={p.segment_penalty}, cell_penalty={p.cell_penalty})")
+
+
+def levy_sigma(beta: float = 1.5) -> float:
+    """Mantegna's sigma of the Levy flight (HHO eq. 9)."""
+    return _core.levy_sigma(check_real(beta, "beta", minimum=0.0, strict=True))
+
+
+def levy_step(u: float, v: float, beta: float = 1.5, scale: float = 0.01) -> float:
+    """LF = scale * u * sigma / |v|^(1/beta) for standard-normal draws u, v (HHO eq. 9)."""
+    return _core.levy_step(check_real(u, "u"), check_real(v, "v"), check_real(beta, "beta", minimum=0.0, strict=True),
+                           check_real(scale, "scale", minimum=0.0))
+
+
+def escaping_energy(e0: float, t: int, iterations: int, energy_scale: float = 2.0) -> float:
+    """E = energy_scale * E0 * (1 - t/T) (HHO eq. 3)."""
+    return _core.escaping_energy(check_real(e0, "e0"), check_int(t, "t", minimum=0),
+                                 check_int(iterations, "iterations", minimum=1),
+                                 check_real(energy_scale, "energy_scale", minimum=0.0))
