@@ -1,0 +1,527 @@
+"""`gridnav reproduce`: run the papers' experiments in parallel and write REPORT.md, CSVs and figures.
+
+Design: an experiment is an :class:`Experiment` with three plain functions:
+
+- ``make_items(quick) -> list``: independent, picklable work items (tuples/dicts; Grids pickle too);
+- ``run_item(item) -> dict``: a module-level function run in a worker process;
+- ``reduce(items, results, out_dir, quick) -> Section``: tables (ours beside the paper's), CSVs,
+  figures and one paragraph per table saying which of the paper's claims hold on our runs.
+
+:func:`registry` lists the registered experiments; :func:`run` executes every work item of every
+experiment over a process pool (``jobs=1`` runs in-process) with a progress bar, then reduces and
+writes the report. Slots for experiments that need code from other branches are at the end of the file.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import platform
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+# ---------------------------------------------------------------------------------------------------
+# Framework
+# ---------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class Table:
+    """One report table: our rows and the paper's rows over the same columns."""
+
+    name: str                      # CSV file stem
+    title: str
+    columns: List[str]
+    rows: List[Dict[str, Any]]     # ours
+    paper_rows: List[Dict[str, Any]] = field(default_factory=list)
+    paragraph: str = ""            # which claims hold on our runs
+
+
+@dataclass
+class Figure:
+    file: str      # PNG file name inside the output folder
+    caption: str
+
+
+@dataclass
+class Section:
+    title: str
+    tables: List[Table]
+    figures: List[Figure] = field(default_factory=list)
+    parameters: str = ""           # markdown: parameters and seeds
+
+
+@dataclass(frozen=True)
+class Experiment:
+    name: str
+    title: str
+    make_items: Callable[[bool], List[Any]]
+    run_item: Callable[[Any], Dict[str, Any]]
+    reduce: Callable[[List[Any], List[Dict[str, Any]], Path, bool], Section]
+
+
+class _Progress:
+    """A minimal progress bar on stderr; silent when stderr is not a terminal."""
+
+    def __init__(self, total: int, label: str, enabled: Optional[bool] = None):
+        self.total, self.done, self.label = total, 0, label
+        self.enabled = sys.stderr.isatty() if enabled is None else enabled
+        self.t0 = time.perf_counter()
+
+    def update(self, n: int = 1) -> None:
+        self.done += n
+        if not self.enabled:
+            return
+        frac = self.done / max(self.total, 1)
+        bar = "#" * int(30 * frac)
+        el = time.perf_counter() - self.t0
+        sys.stderr.write(f"\r{self.label} [{bar:<30}] {self.done}/{self.total} {el:5.1f}s")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.enabled:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+def _call(fn: Callable[[Any], Dict[str, Any]], item: Any) -> Dict[str, Any]:
+    return fn(item)
+
+
+def run_items(work: Sequence[Tuple[Callable[[Any], Dict[str, Any]], Any]], jobs: int,
+              progress: Optional[bool] = None) -> List[Dict[str, Any]]:
+    """Runs (function, item) pairs; returns results in input order. jobs=1 runs in-process."""
+    bar = _Progress(len(work), "reproduce", progress)
+    results: List[Optional[Dict[str, Any]]] = [None] * len(work)
+    try:
+        if jobs <= 1:
+            for i, (fn, item) in enumerate(work):
+                results[i] = fn(item)
+                bar.update()
+        else:
+            with ProcessPoolExecutor(max_workers=jobs) as ex:
+                futs = {ex.submit(_call, fn, item): i for i, (fn, item) in enumerate(work)}
+                for f in as_completed(futs):
+                    results[futs[f]] = f.result()
+                    bar.update()
+    finally:
+        bar.close()
+    return results  # type: ignore[return-value]
+
+
+def _fmt(v: Any) -> str:
+    if v is None:
+        return "n/a"
+    if isinstance(v, (bool, np.bool_)):
+        return "yes" if v else "no"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, np.floating)):
+        f = float(v)
+        if math.isnan(f):
+            return "n/a"
+        if f != 0 and abs(f) < 0.01:
+            return f"{f:.2e}"
+        return f"{f:.2f}"
+    return str(v)
+
+
+def _markdown_table(t: Table) -> str:
+    cols = ["source"] + t.columns
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
+        for r in rows:
+            lines.append("| " + " | ".join([src] + [_fmt(r.get(c)) for c in t.columns]) + " |")
+    return "\n".join(lines)
+
+
+def _write_csv(t: Table, out: Path) -> Path:
+    path = out / f"{t.name}.csv"
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["source"] + t.columns)
+        w.writeheader()
+        for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
+            for r in rows:
+                w.writerow({"source": src, **{c: ("" if r.get(c) is None else r.get(c)) for c in t.columns}})
+    return path
+
+
+def write_report(sections: Sequence[Section], out: Path, header: str) -> Path:
+    parts = [header]
+    for s in sections:
+        parts.append(f"## {s.title}\n")
+        if s.parameters:
+            parts.append(s.parameters.strip() + "\n")
+        for t in s.tables:
+            _write_csv(t, out)
+            parts.append(f"### {t.title}\n")
+            parts.append(_markdown_table(t) + "\n")
+            parts.append(f"CSV: [`{t.name}.csv`]({t.name}.csv). Rows labelled `paper` are the paper's numbers.\n")
+            if t.paragraph:
+                parts.append(t.paragraph.strip() + "\n")
+        for fig in s.figures:
+            parts.append(f"![{fig.caption}]({fig.file})\n\n*{fig.caption}*\n")
+    path = out / "REPORT.md"
+    path.write_text("\n".join(parts))
+    return path
+
+
+def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
+        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
+    """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``."""
+    from . import __version__
+
+    out_dir = Path(out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    jobs = (os.cpu_count() or 1) if jobs is None else int(jobs)
+    if jobs < 1:
+        raise ValueError(f"jobs must be >= 1, got {jobs!r}")
+    exps = registry()
+    if only:
+        known = {e.name for e in exps}
+        bad = [n for n in only if n not in known]
+        if bad:
+            raise ValueError(f"unknown experiment(s) {bad}; known: {sorted(known)}")
+        exps = [e for e in exps if e.name in only]
+    t0 = time.perf_counter()
+    items = [(e, e.make_items(quick)) for e in exps]
+    work = [(e.run_item, it) for e, its in items for it in its]
+    results = run_items(work, jobs, progress)
+    sections, k = [], 0
+    for e, its in items:
+        sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
+        k += len(its)
+    wall = time.perf_counter() - t0
+    header = (f"# gridnav reproduction report\n\n"
+              f"Written by `gridnav reproduce --out {out_dir}{' --quick' if quick else ''} --jobs {jobs}` "
+              f"(gridnav {__version__}, Python {platform.python_version()}, {platform.machine()}, "
+              f"{os.cpu_count()} cores; {'quick' if quick else 'full'} run, {len(work)} work items, "
+              f"{wall:.1f} s wall).\n\n"
+              "Every table shows our measurements (`ours`) beside the numbers printed in the paper (`paper`). "
+              "Times are wall-clock planning times on this machine and are not comparable with the paper's "
+              "hardware. Experiments: " + ", ".join(f"`{e.name}`" for e, _ in items) + ".\n")
+    return write_report(sections, out_dir, header)
+
+
+def registry() -> List[Experiment]:
+    """The registered experiments, in report order. See the slots at the end of this module."""
+    return [
+        Experiment("dwa_static", "Optimised-DWA paper: static 20 m x 20 m map", _static_items, _static_run,
+                   _static_reduce),
+        Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", _density_items,
+                   _density_run, _density_reduce),
+        # TODO(lead, after merging issue 3): Experiment("improved_astar", ..., see slot_improved_astar_paper()).
+        # TODO(lead, after merging issue 4): Experiment("dwa_dynamic", ..., see slot_dwa_dynamic()).
+    ]
+
+
+# ---------------------------------------------------------------------------------------------------
+# Planners used by the experiments
+# ---------------------------------------------------------------------------------------------------
+
+HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 6}
+"""The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use)."""
+
+START_CELL, GOAL_CELL = (1, 19), (19, 1)
+
+
+def improved_astar_planner():
+    """SWITCH HERE after issue 3 is merged: return gridnav.ImprovedAStar() (the paper's improved A*).
+
+    Until then the stand-in is plain 24-neighbour A* with the Euclidean heuristic.
+    """
+    from .planners import AStar
+
+    return AStar(neighborhood=24, heuristic="euclidean")
+
+
+IMPROVED_ASTAR_LABEL = "24-neighbour A* (stand-in for improved A*)"
+
+# Methods of the static and density tables. After issue 4 is merged, add "optimized-dwa" and "dwa"
+# (they go through _simulate_row, which calls gridnav.simulate).
+STATIC_METHODS: Tuple[str, ...] = ("hho", "improved-astar")
+DENSITY_METHODS: Tuple[str, ...] = ("hho", "improved-astar")
+
+
+def _plan_row(method: str, grid, start, goal, seed: int, resolution: float) -> Dict[str, Any]:
+    """One global-planner run as a row: search nodes, length (m), turns, path nodes, time (s)."""
+    if method == "hho":
+        from .hho import HHO
+
+        r = HHO(seed=seed, **HHO_PARAMS).plan(grid, start, goal)
+    elif method == "improved-astar":
+        r = improved_astar_planner().plan(grid, start, goal)
+    elif method in ("optimized-dwa", "dwa"):
+        return _simulate_row(method, grid, start, goal, seed, resolution)
+    else:
+        raise ValueError(f"unknown method {method!r}")
+    return {"method": method, "seed": seed, "success": bool(r.found), "search_nodes": int(r.expansions),
+            "length_m": r.length * resolution if r.found else float("nan"),
+            "turns": int(r.turns) if r.found else float("nan"),
+            "path_nodes": int(r.nodes) if r.found else float("nan"), "time_s": float(r.time_s),
+            "path": np.asarray(r.path, dtype=float).tolist() if r.found else []}
+
+
+def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
+                  obstacles=None, new_obstacles=None) -> Dict[str, Any]:
+    """SLOT (issue 4): a DWA run through gridnav.simulate; not reachable until the methods lists include it."""
+    import gridnav
+
+    sx, sy = (start[0] + 0.5) * resolution, (start[1] + 0.5) * resolution
+    gx, gy = (goal[0] + 0.5) * resolution, (goal[1] + 0.5) * resolution
+    theta = math.atan2(gy - sy, gx - sx)
+    r = gridnav.simulate(grid, start=(sx, sy, theta), goal=(gx, gy), method=method, obstacles=obstacles,
+                         new_obstacles=new_obstacles, seed=seed)
+    return {"method": method, "seed": seed, "success": bool(r.success), "collided": bool(r.collided),
+            "search_nodes": float("nan"), "length_m": float(r.length_m), "turns": int(r.turns),
+            "path_nodes": len(r.trajectory), "time_s": float(r.compute_time_s),
+            "path": (np.asarray(r.trajectory)[:, :2] / resolution - 0.5).tolist()}
+
+
+METHOD_LABELS = {"hho": "HHO (ours, K = 6 waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
+                 "optimized-dwa": "Optimised DWA", "dwa": "DWA"}
+
+
+def _nanmean(xs: Sequence[float]) -> float:
+    a = np.asarray([x for x in xs if x is not None], dtype=float)
+    a = a[~np.isnan(a)]
+    return float(a.mean()) if a.size else float("nan")
+
+
+# ---------------------------------------------------------------------------------------------------
+# (a) static map
+# ---------------------------------------------------------------------------------------------------
+
+STATIC_PAPER = [
+    {"algorithm": "Traditional HHO", "runs": None, "success_pct": None, "search_nodes": 57, "length_m": 36.3,
+     "turns": 17, "path_nodes": 32, "time_s": 3.25},
+    {"algorithm": "Optimized DWA", "runs": None, "success_pct": None, "search_nodes": 39, "length_m": 28.1,
+     "turns": 7, "path_nodes": 21, "time_s": 1.92},
+]
+
+
+def _static_items(quick: bool) -> List[Any]:
+    seeds = range(5 if quick else 30)
+    items = []
+    for m in STATIC_METHODS:
+        for s in (seeds if m in ("hho", "optimized-dwa", "dwa") else [0]):
+            items.append({"method": m, "seed": int(s)})
+    return items
+
+
+def _static_run(item: Dict[str, Any]) -> Dict[str, Any]:
+    from .scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    return _plan_row(item["method"], sc.grid, sc.start, sc.goal, item["seed"], sc.grid.resolution)
+
+
+def _static_reduce(items, results, out: Path, quick: bool) -> Section:
+    from .scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    rows = []
+    by_method: Dict[str, List[Dict[str, Any]]] = {}
+    for r in results:
+        by_method.setdefault(r["method"], []).append(r)
+    for m, rs in by_method.items():
+        ok = [r for r in rs if r["success"]]
+        rows.append({"algorithm": METHOD_LABELS.get(m, m), "runs": len(rs),
+                     "success_pct": 100.0 * len(ok) / len(rs),
+                     "search_nodes": _nanmean([r["search_nodes"] for r in rs]),
+                     "length_m": _nanmean([r["length_m"] for r in ok]), "turns": _nanmean([r["turns"] for r in ok]),
+                     "path_nodes": _nanmean([r["path_nodes"] for r in ok]),
+                     "time_s": _nanmean([r["time_s"] for r in rs])})
+    cols = ["algorithm", "runs", "success_pct", "search_nodes", "length_m", "turns", "path_nodes", "time_s"]
+    hho = next((r for r in rows if r["algorithm"] == METHOD_LABELS["hho"]), None)
+    ast = next((r for r in rows if r["algorithm"] == IMPROVED_ASTAR_LABEL), None)
+    straight = math.hypot(GOAL_CELL[0] - START_CELL[0], GOAL_CELL[1] - START_CELL[1])
+    para = []
+    if hho and ast:
+        para.append(
+            f"HHO found a collision-free path in {hho['success_pct']:.0f} % of {hho['runs']} seeded runs, "
+            f"{hho['length_m']:.1f} m on average (paper's HHO: 36.3 m); the {IMPROVED_ASTAR_LABEL} path is "
+            f"{ast['length_m']:.1f} m (straight line {straight:.1f} m). The paper's claim that HHO's path is "
+            f"longer {'holds' if hho['length_m'] > ast['length_m'] else 'does not hold'} against A* here "
+            f"({hho['length_m'] - ast['length_m']:+.1f} m; the paper: +8.2 m against optimised DWA). "
+            f"HHO has {hho['turns']:.1f} turns and {hho['path_nodes']:.0f} path nodes because a hawk encodes "
+            f"K = {HHO_PARAMS['waypoints']} waypoints (a K-segment polyline has at most K turns): the paper's "
+            f"17 turns / 32 nodes imply a much finer encoding it does not describe. 'Search nodes' is the number "
+            f"of fitness evaluations for HHO ({hho['search_nodes']:.0f}, at least hawks x iterations = "
+            f"{HHO_PARAMS['hawks'] * HHO_PARAMS['iterations']}) and node expansions for A*; the paper's 57 cannot be "
+            f"an evaluation count of a 50-hawk, 200-iteration HHO, so its definition is unknown. "
+            f"HHO is slower than A* ({hho['time_s'] * 1e3:.1f} ms vs {ast['time_s'] * 1e3:.2f} ms), as the paper's "
+            f"ordering (3.25 s vs 1.92 s) says. The optimised-DWA rows are added when the DWA simulator is merged.")
+    table = Table("dwa_static", "Static map: search nodes, path length, turns, path nodes, time", cols, rows,
+                  STATIC_PAPER, " ".join(para))
+    fig = _static_figure(sc, results, out)
+    params = (f"Map `maps/dwa_static/static20.map` (20 x 20 cells of 1 m, origin (0, 0)), start cell "
+              f"{sc.start} (world {sc.start_world} m), goal cell {sc.goal} (world {sc.goal_world} m). "
+              f"HHO: {HHO_PARAMS} plus the defaults of `gridnav.HHO` (segment penalty 100, cell penalty 10, "
+              f"E = 2 E0 (1 - t/T), J = 2 (1 - r5), Levy beta 1.5, scale 0.01); seeds "
+              f"0..{sum(1 for i in items if i['method'] == 'hho') - 1}. Improved A*: {IMPROVED_ASTAR_LABEL}. "
+              f"Means over runs; length, turns and path nodes over the successful runs only.")
+    return Section("Optimised-DWA paper: static map", [table], [fig], params)
+
+
+def _static_figure(sc, results, out: Path) -> Figure:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    occ = sc.grid.occupied
+    ax.imshow(occ, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
+    for x, y in sc.new_obstacles:
+        ax.add_patch(plt.Rectangle((x, y), 1, 1, color="0.6", zorder=2))
+    colors = {"hho": "tab:orange", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+    shown = set()
+    for r in results:
+        if r["success"] and r["method"] not in shown and r["path"]:
+            p = np.asarray(r["path"]) + 0.5  # cell coordinates -> metres (1 m cells, origin 0)
+            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, color=colors.get(r["method"], "k"),
+                    label=f"{METHOD_LABELS.get(r['method'], r['method'])} (seed {r['seed']})", zorder=3)
+            shown.add(r["method"])
+    ax.plot(*sc.start_world, "go", ms=8, label="start")
+    ax.plot(*sc.goal_world, "r*", ms=12, label="goal")
+    for x, y, vx, vy, rad in sc.moving_obstacles:
+        ax.add_patch(plt.Circle((x, y), rad, color="tab:purple", alpha=0.6, zorder=4))
+        ax.arrow(x, y, 4 * vx, 4 * vy, width=0.05, color="tab:purple", zorder=4)
+    ax.set_xlim(0, 20)
+    ax.set_ylim(0, 20)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, fontsize=7)
+    ax.set_title("static map: planned paths (gray: new obstacles, purple: moving)", fontsize=8)
+    name = "dwa_static.png"
+    fig.savefig(out / name, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return Figure(name, "Static map with the first successful path of each method; gray cells are the "
+                        "dynamic experiment's new obstacles, purple discs the moving obstacles (arrows: 4 s).")
+
+
+# ---------------------------------------------------------------------------------------------------
+# (b) density sweep
+# ---------------------------------------------------------------------------------------------------
+
+DENSITIES = (0.1, 0.3, 0.5)
+DENSITY_PAPER = [
+    {"density_pct": 10, "algorithm": "Optimized DWA", "length_m": 24.5, "turns": 5, "success_pct": 100},
+    {"density_pct": 10, "algorithm": "Traditional HHO", "length_m": 31.2, "turns": 12, "success_pct": 100},
+    {"density_pct": 30, "algorithm": "Optimized DWA", "length_m": 27.8, "turns": 8, "success_pct": 98},
+    {"density_pct": 30, "algorithm": "Traditional HHO", "length_m": 35.6, "turns": 16, "success_pct": 95},
+    {"density_pct": 50, "algorithm": "Optimized DWA", "length_m": 32.1, "turns": 11, "success_pct": 92},
+    {"density_pct": 50, "algorithm": "Traditional HHO", "length_m": 40.3, "turns": 19, "success_pct": 85},
+]
+_SEED_STRIDE = 1_000_000  # map j of a density draws seeds j * stride, j * stride + 1, ... until it has a path
+
+
+def density_map(density: float, index: int, width: int = 20, height: int = 20):
+    """Map number ``index`` of the sweep: the first i.i.d. Bernoulli(density) map (start and goal cells kept
+    free) in the seed block [index * 10^6, ...) that has an 8-connected path. Returns (grid, seed, draws)."""
+    from . import _core
+    from .planners import AStar
+
+    planner = AStar(neighborhood=8)
+    base = int(round(density * 100)) * 10**9 + index * _SEED_STRIDE
+    for k in range(_SEED_STRIDE):
+        rng = np.random.default_rng(base + k)
+        occ = rng.random((height, width)) < density
+        occ[START_CELL[1], START_CELL[0]] = occ[GOAL_CELL[1], GOAL_CELL[0]] = False
+        g = _core.Grid(occ)
+        if planner.plan(g, START_CELL, GOAL_CELL).found:
+            return g, base + k, k + 1
+    raise RuntimeError(f"no map with a path at density {density} in {_SEED_STRIDE} draws")
+
+
+def _density_items(quick: bool) -> List[Any]:
+    n = 12 if quick else 100
+    return [{"density": d, "index": i} for d in DENSITIES for i in range(n)]
+
+
+def _density_run(item: Dict[str, Any]) -> Dict[str, Any]:
+    g, seed, draws = density_map(item["density"], item["index"])
+    rows = [_plan_row(m, g, START_CELL, GOAL_CELL, item["index"], 1.0) for m in DENSITY_METHODS]
+    for r in rows:
+        r.pop("path", None)
+    return {"density": item["density"], "index": item["index"], "map_seed": seed, "draws": draws, "rows": rows,
+            "blocked": int(g.count(1))}
+
+
+def _density_reduce(items, results, out: Path, quick: bool) -> Section:
+    rows = []
+    acc: Dict[float, float] = {}
+    for d in DENSITIES:
+        rs = [r for r in results if r["density"] == d]
+        acc[d] = len(rs) / sum(r["draws"] for r in rs)
+        for m in DENSITY_METHODS:
+            runs = [row for r in rs for row in r["rows"] if row["method"] == m]
+            ok = [x for x in runs if x["success"]]
+            rows.append({"density_pct": int(round(d * 100)), "algorithm": METHOD_LABELS.get(m, m), "maps": len(runs),
+                         "length_m": _nanmean([x["length_m"] for x in ok]),
+                         "turns": _nanmean([x["turns"] for x in ok]),
+                         "success_pct": 100.0 * len(ok) / len(runs) if runs else float("nan"),
+                         "time_s": _nanmean([x["time_s"] for x in runs])})
+    cols = ["density_pct", "algorithm", "maps", "length_m", "turns", "success_pct", "time_s"]
+    hho = {r["density_pct"]: r for r in rows if r["algorithm"] == METHOD_LABELS["hho"]}
+    ast = {r["density_pct"]: r for r in rows if r["algorithm"] == IMPROVED_ASTAR_LABEL}
+    succ = [hho[p]["success_pct"] for p in (10, 30, 50)]
+    straight = math.hypot(GOAL_CELL[0] - START_CELL[0], GOAL_CELL[1] - START_CELL[1])
+    para = (
+        f"HHO's success rate is {succ[0]:.0f} / {succ[1]:.0f} / {succ[2]:.0f} % at 10 / 30 / 50 % obstacles "
+        f"(paper: 100 / 95 / 85 %). The paper's trend (success falls with density) "
+        f"{'holds' if succ[0] >= succ[1] >= succ[2] else 'does not hold'}, but the levels are far lower than the paper's "
+        f"at 30 % and 50 %: on i.i.d. random maps that still connect the corners, the free space is a narrow, winding "
+        f"corridor that a {HHO_PARAMS['waypoints']}-segment polyline rarely threads (maps with a path are rare there: "
+        f"{100 * acc[0.3]:.0f} % of 30 % maps and {100 * acc[0.5]:.2f} % of 50 % maps have one). "
+        f"Where HHO succeeds its paths average {_fmt(hho[10]['length_m'])} / {_fmt(hho[30]['length_m'])} / "
+        f"{_fmt(hho[50]['length_m'])} m (paper: 31.2 / 35.6 / 40.3 m) with {_fmt(hho[10]['turns'])} / "
+        f"{_fmt(hho[30]['turns'])} / {_fmt(hho[50]['turns'])} turns (paper: 12 / 16 / 19; ours is bounded by K). "
+        f"The {IMPROVED_ASTAR_LABEL} always succeeds (a path exists by construction) with "
+        f"{_fmt(ast[10]['length_m'])} / {_fmt(ast[30]['length_m'])} / {_fmt(ast[50]['length_m'])} m. "
+        f"Note that the paper's optimised-DWA 24.5 m at 10 % is shorter than the straight line between the static "
+        f"map's start and goal ({straight:.1f} m), so the paper's density maps cannot share those endpoints; we keep "
+        f"them. The optimised-DWA and DWA rows are added when the simulator is merged.")
+    table = Table("dwa_density", "Density sweep: average path length, turns and success rate", cols, rows,
+                  DENSITY_PAPER, para)
+    n = len(items) // len(DENSITIES)
+    params = (f"{n} maps per density (20 x 20 cells of 1 m), start cell {START_CELL}, goal cell {GOAL_CELL}. Map j at "
+              f"density d is the first i.i.d. Bernoulli(d) map (start and goal cells forced free) with an 8-connected "
+              f"path among numpy `default_rng(d% * 10^9 + j * 10^6 + k)`, k = 0, 1, ...; the fraction of draws with a "
+              f"path was {100 * acc[0.1]:.1f} / {100 * acc[0.3]:.1f} / {100 * acc[0.5]:.2f} %. HHO: {HHO_PARAMS}, "
+              f"seed j on map j. Length and turns are averaged over the successful runs.")
+    return Section("Optimised-DWA paper: obstacle-density sweep", [table], [], params)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Slots for experiments that need other branches (defined, not registered yet)
+# ---------------------------------------------------------------------------------------------------
+
+
+def slot_improved_astar_paper() -> Optional[Experiment]:
+    """SLOT (issue 3): the improved-A* paper's 35x35 experiment.
+
+    To plug in: wrap ``gridnav.experiments.improved_astar.run`` as an Experiment (items = its maps,
+    run_item = one map, reduce = its table beside the paper's) and add it to :func:`registry`.
+    """
+    return None
+
+
+def slot_dwa_dynamic() -> Optional[Experiment]:
+    """SLOT (issue 4): the dynamic scene (new obstacles on the planned route and moving discs).
+
+    To plug in: items = (method, seed) for method in ("hho", "optimized-dwa", "dwa"); run_item loads
+    :func:`gridnav.scenes.load_dwa_static` and calls ``_simulate_row(method, grid, start, goal, seed, 1.0,
+    obstacles=scene.moving_obstacles, new_obstacles=scene.new_obstacles)`` (HHO through
+    ``gridnav.simulate(..., method="hho")``); reduce: success, collisions, length, turns, and a trajectory
+    figure. Also add "optimized-dwa" and "dwa" to STATIC_METHODS and DENSITY_METHODS.
+    """
+    return None
