@@ -83,11 +83,13 @@ struct HhoParams {
 /// Not thread-safe: use one planner per thread.
 class HhoPlanner {
  public:
+  /// A planner with the default parameters (50 hawks, 200 iterations, K = 6).
   HhoPlanner() : HhoPlanner(HhoParams{}) {}
   /// Creates a planner; if params are invalid, every plan() returns InvalidArgument.
   explicit HhoPlanner(const HhoParams& params);
   /// Replaces the parameters; returns InvalidArgument (and keeps the old ones) when invalid.
   Status set_params(const HhoParams& params);
+  /// The current parameters.
   const HhoParams& params() const { return params_; }
 
   /// Plans from start to goal (cells).
