@@ -212,4 +212,8 @@ TEST(HhoPlanner, BlockedGoalRegionGivesNoPath) {
   EXPECT_TRUE(r.waypoints.empty());
   EXPECT_FALSE(r.message.empty());
   EXPECT_EQ(p.history().size(), 100u);
+  // The best polyline is still available (start, K waypoints, goal) and it does collide.
+  ASSERT_EQ(p.best_polyline().size(), 6u);
+  EXPECT_FALSE(all_segments_free(g, p.best_polyline()));
+  EXPECT_GT(p.fitness_of(g, p.best_polyline()), 100.0);
 }

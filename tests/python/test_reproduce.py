@@ -98,3 +98,18 @@ def test_density_map_has_path_and_density():
     assert seed == seed2 and g == g2
     assert gridnav.AStar().plan(g, (1, 19), (19, 1)).found
     assert 0.15 < g.count(1) / 400 < 0.45
+
+
+def test_progress_bar_when_enabled(capsys):
+    from gridnav.reproduce import _Progress
+
+    bar = _Progress(2, "work", enabled=True)
+    bar.update()
+    bar.update()
+    bar.close()
+    err = capsys.readouterr().err
+    assert "2/2" in err and err.endswith("\n")
+    quiet = _Progress(2, "work", enabled=False)
+    quiet.update()
+    quiet.close()
+    assert capsys.readouterr().err == ""
