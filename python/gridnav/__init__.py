@@ -9,6 +9,7 @@ from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Statu
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
+from .hho import HHO
 
 __version__ = "0.1.0"
 
@@ -22,6 +23,7 @@ __all__ = [
     "ImprovedAStar",
     "detect_concave",
     "Grid",
+    "HHO",
     "PathMetrics",
     "PlanResult",
     "Scenario",
