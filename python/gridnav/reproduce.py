@@ -217,7 +217,8 @@ def registry() -> List[Experiment]:
                    _static_reduce),
         Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", _density_items,
                    _density_run, _density_reduce),
-        # TODO(lead, after merging issue 3): Experiment("improved_astar", ..., see slot_improved_astar_paper()).
+        Experiment("improved_astar", "Improved-A* paper: 35 x 35 grids at 10 % and 20 % obstacles", _ia_items,
+                   _ia_run, _ia_reduce),
         # TODO(lead, after merging issue 4): Experiment("dwa_dynamic", ..., see slot_dwa_dynamic()).
     ]
 
@@ -233,16 +234,13 @@ START_CELL, GOAL_CELL = (1, 19), (19, 1)
 
 
 def improved_astar_planner():
-    """SWITCH HERE after issue 3 is merged: return gridnav.ImprovedAStar() (the paper's improved A*).
+    """The improved A* of the seed paper (24 neighbours, L(d), concave penalty), with its defaults."""
+    from .improved import ImprovedAStar
 
-    Until then the stand-in is plain 24-neighbour A* with the Euclidean heuristic.
-    """
-    from .planners import AStar
-
-    return AStar(neighborhood=24, heuristic="euclidean")
+    return ImprovedAStar()
 
 
-IMPROVED_ASTAR_LABEL = "24-neighbour A* (stand-in for improved A*)"
+IMPROVED_ASTAR_LABEL = "Improved A* (alone)"
 
 # Methods of the static and density tables. After issue 4 is merged, add "optimized-dwa" and "dwa"
 # (they go through _simulate_row, which calls gridnav.simulate).
@@ -506,13 +504,92 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
 # ---------------------------------------------------------------------------------------------------
 
 
-def slot_improved_astar_paper() -> Optional[Experiment]:
-    """SLOT (issue 3): the improved-A* paper's 35x35 experiment.
+# ---------------------------------------------------------------------------------------------------
+# (c) the improved-A* paper's experiment (python/gridnav/experiments/improved_astar.py)
+# ---------------------------------------------------------------------------------------------------
 
-    To plug in: wrap ``gridnav.experiments.improved_astar.run`` as an Experiment (items = its maps,
-    run_item = one map, reduce = its table beside the paper's) and add it to :func:`registry`.
-    """
-    return None
+IA_COLUMNS = ["maps_set", "algorithm", "obstacles_pct", "maps", "path_length", "path_length_sd", "searched_nodes",
+              "searched_nodes_sd", "time_ms", "search_ms", "detect_ms", "turning_angle_deg", "turns",
+              "opt_length_pct", "opt_nodes_pct", "opt_time_pct", "opt_search_time_pct", "opt_angle_pct"]
+
+
+def _more_less(pct: float, pos: str, neg: str) -> str:
+    """'3.1 % longer' / '2.0 % shorter' from a signed percentage."""
+    return f"{abs(pct):.1f} % {pos if pct >= 0 else neg}"
+
+
+def _ia_items(quick: bool) -> List[Any]:
+    from .experiments import improved_astar as ia
+
+    seeds = range(10 if quick else 100)
+    return [("fixed", d, -1) for d in ia.DENSITIES] + [("random", d, s) for d in ia.DENSITIES for s in seeds]
+
+
+def _ia_run(item: Tuple[str, int, int]) -> Dict[str, Any]:
+    from .experiments import improved_astar as ia
+
+    source, density, seed = item
+    rows = ia.fixed_rows(density) if source == "fixed" else ia.random_rows(seed, density)
+    return {"rows": rows}
+
+
+def _ia_reduce(items, results, out: Path, quick: bool) -> Section:
+    from .experiments import improved_astar as ia
+
+    rows = [r for res in results for r in res["rows"]]
+    n_seeds = len({i[2] for i in items if i[0] == "random"})
+    result = ia.assemble(rows, n_seeds, ia.DENSITIES)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    paths_png, mask_png = ia.plot_paths(out, ia.DENSITIES), ia.plot_concave_mask(out, ia.DENSITIES)
+    ours = []
+    for s in result["summary"]:
+        ours.append({"maps_set": "random maps" if s["source"] == "random" else "fixed map",
+                     "algorithm": ia.LABELS[s["algorithm"]], "obstacles_pct": s["density"], "maps": s["maps"],
+                     "path_length": s["length"], "path_length_sd": s["length_sd"], "searched_nodes": s["expansions"],
+                     "searched_nodes_sd": s["expansions_sd"], "time_ms": s["time_ms"], "search_ms": s["search_ms"],
+                     "detect_ms": s["detect_ms"], "turning_angle_deg": s["turning_angle_deg"], "turns": s["turns"],
+                     "opt_length_pct": s["opt_length"], "opt_nodes_pct": s["opt_expansions"],
+                     "opt_time_pct": s["opt_time"], "opt_search_time_pct": s["opt_search_time"],
+                     "opt_angle_pct": s["opt_angle"]})
+    paper = [{"maps_set": "paper's maps", "algorithm": ia.LABELS[p["algorithm"]], "obstacles_pct": p["density"],
+              "path_length": p["length"], "searched_nodes": p["expansions"], "time_ms": p["time_s"] * 1e3,
+              "turning_angle_deg": p["turning_angle_deg"], "opt_length_pct": p.get("opt_length"),
+              "opt_nodes_pct": p.get("opt_expansions"), "opt_time_pct": p.get("opt_time"),
+              "opt_angle_pct": p.get("opt_angle")} for p in result["paper"]]
+    para = []
+    for c in result["criteria"]:
+        imp = next(s for s in result["summary"] if s["source"] == "random" and s["density"] == c["density"]
+                   and s["algorithm"] == "improved")
+        pap = next(p for p in result["paper"] if p["density"] == c["density"] and p["algorithm"] == "improved")
+        para.append(
+            f"At {c['density']} % on {imp['maps']} random maps, improved A* expands {100 * c['expansions_ratio']:.1f} % "
+            f"of classic A*'s nodes (a {imp['opt_expansions']:.1f} % reduction; paper: {pap['opt_expansions']:.1f} %), "
+            f"so the claim of far fewer searched nodes {'holds' if c['expansions_ok'] else 'does not hold'}; its path "
+            f"is {_more_less(100 * (c['length_ratio'] - 1), 'longer', 'shorter')} than classic A*'s (paper: "
+            f"{_more_less(-pap['opt_length'], 'longer', 'shorter')}), "
+            f"its total turning angle is {100 * c['angle_ratio']:.0f} % of classic A*'s (paper: "
+            f"{100 - pap['opt_angle']:.0f} %, claim {'holds' if c['angle_ok'] else 'does not hold'} at our 70 % bar), "
+            f"and its search alone is {_more_less(-imp['opt_search_time'], 'slower', 'faster')} but "
+            f"{_more_less(-imp['opt_time'], 'slower', 'faster')} once the "
+            f"concave detector ({imp['detect_ms']:.2f} ms per query on a fresh map) is charged to every query "
+            f"(paper: {pap['opt_time']:.1f} % faster).")
+    para.append("The paper's 24-neighbour row being longer than classic A* (44.0 vs 42.8 at 20 %) cannot happen "
+                "with Euclidean move costs: a 24-neighbour optimum is never longer than an 8-neighbour one. "
+                "The ablation rows show where the gain comes from: L(d) alone gives almost all the node "
+                "reduction on random maps; the concave penalty matters only on the fixed maps with built traps.")
+    table = Table("improved_astar_table", "Classic A* vs 24-neighbour A* vs improved A* (35 x 35)", IA_COLUMNS,
+                  ours, paper, " ".join(para))
+    figs = [Figure(paths_png.name, "Paths of the three planners over the fixed maps"),
+            Figure(mask_png.name, "Concave (trap) mask found by the 7 x 7 detector on the fixed maps")]
+    st = result["settings"]
+    params = (f"{st['size']} x {st['size']} grids, start {st['start']}, goal {st['goal']} (cells), fixed maps "
+              f"`maps/seed001/astar35_{{10,20}}.map`, random maps seeds 0..{n_seeds - 1} per density "
+              f"(`gridnav.experiments.improved_astar.random_map`). Improved A*: 24 neighbours, beta = "
+              f"{st['beta']}, sigma = {st['sigma']}, 7 x 7 window, default shape library; classic A*: 8 neighbours, "
+              f"Euclidean h as in the paper. Times: fastest of 3 runs on a fresh grid. Means ± population sd.")
+    return Section("Improved-A* paper: 35 x 35 grids", [table], figs, params)
 
 
 def slot_dwa_dynamic() -> Optional[Experiment]:

@@ -50,6 +50,13 @@ def test_report_tables_numeric(quick_report):
         ours = [r for r in rows if r[0] == "ours"]
         paper = [r for r in rows if r[0] == "paper"]
         assert ours and paper
+        if "success_pct" not in header:  # the improved-A* table: every measured cell is a number
+            text = {"source", "algorithm", "maps_set"}
+            for r in ours:
+                for h, c in zip(header, r):
+                    if h not in text and not (h.startswith("opt_") and "Traditional" in r[header.index("algorithm")]):
+                        assert _num(c), (h, r)
+            continue
         succ = header.index("success_pct")
         for r in ours:
             assert _num(r[succ])
@@ -62,12 +69,15 @@ def test_report_tables_numeric(quick_report):
 
 def test_csvs_parse(quick_report):
     files = sorted(quick_report.glob("*.csv"))
-    assert {f.stem for f in files} >= {"dwa_static", "dwa_density"}
+    assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "improved_astar_table"}
     for f in files:
         rows = list(csv.DictReader(f.open()))
         assert {r["source"] for r in rows} == {"ours", "paper"}
         for r in rows:
             if r["source"] == "ours":
+                if "success_pct" not in r:
+                    float(r["searched_nodes"])
+                    continue
                 float(r["success_pct"])
                 if "length_m" in r and float(r["success_pct"]) > 0:
                     assert float(r["length_m"]) > 25.0  # longer than the straight line (25.46 m)

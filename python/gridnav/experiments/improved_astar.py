@@ -238,8 +238,7 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
         raise ValueError("densities must not be empty")
     rows: List[Dict[str, Any]] = []
     for d in dens:
-        grid = fixed_grid(d)
-        rows += [_row("fixed", d, None, n, p, grid) for n, p in planners(classic_heuristic, ablations).items()]
+        rows += fixed_rows(d, classic_heuristic, ablations)
     tasks = [(s, d, classic_heuristic, ablations) for d in dens for s in seeds]
     if jobs > 1 and len(tasks) > 1:
         with ProcessPoolExecutor(max_workers=jobs) as ex:
@@ -248,10 +247,29 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
     else:
         for t in tasks:
             rows += _random_rows(t)
+    return assemble(rows, len(seeds), dens, classic_heuristic, ablations)
+
+
+def fixed_rows(density: int, classic_heuristic: str = "euclidean", ablations: bool = True) -> List[Dict[str, Any]]:
+    """Rows of every planner on the shipped fixed map of `density` (one work item of the experiment)."""
+    grid = fixed_grid(density)
+    return [_row("fixed", density, None, n, p, grid) for n, p in planners(classic_heuristic, ablations).items()]
+
+
+def random_rows(seed: int, density: int, classic_heuristic: str = "euclidean",
+                ablations: bool = True) -> List[Dict[str, Any]]:
+    """Rows of every planner on random map `seed` of `density` (one work item of the experiment)."""
+    return _random_rows((seed, density, classic_heuristic, ablations))
+
+
+def assemble(rows: List[Dict[str, Any]], n_seeds: int, densities: Sequence[int],
+             classic_heuristic: str = "euclidean", ablations: bool = True) -> Dict[str, Any]:
+    """The result dict of :func:`run` from per-map rows (so a parallel driver can reuse the summary)."""
     summary = _summarise(rows)
+    dens = list(densities)
     return dict(rows=rows, summary=summary, paper=[dict(p) for p in PAPER_TABLE if p["density"] in dens],
                 criteria=_criteria(summary),
-                settings=dict(size=SIZE, start=START, goal=GOAL, seeds=len(seeds), densities=dens,
+                settings=dict(size=SIZE, start=START, goal=GOAL, seeds=n_seeds, densities=dens,
                               classic_heuristic=classic_heuristic, ablations=ablations, beta=0.5, sigma=10.0,
                               window=7))
 
