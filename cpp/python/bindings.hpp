@@ -13,6 +13,10 @@ void bind_status(py::module_& m);
 void bind_grid(py::module_& m);
 void bind_search(py::module_& m);
 void bind_movingai(py::module_& m);
+void bind_ros_map(py::module_& m);
+#ifdef GRIDNAV_HAS_OCTOMAP
+void bind_octomap(py::module_& m);
+#endif
 
 /// (N, 2) array of cell coordinates (int64) from a cell path.
 py::array_t<std::int64_t> cells_to_array(const std::vector<gridnav::Cell2>& path);

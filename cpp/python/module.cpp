@@ -7,4 +7,10 @@ PYBIND11_MODULE(_core, m) {
   gridnav_py::bind_grid(m);
   gridnav_py::bind_search(m);
   gridnav_py::bind_movingai(m);
+  gridnav_py::bind_ros_map(m);
+#ifdef GRIDNAV_HAS_OCTOMAP
+  gridnav_py::bind_octomap(m);
+#else
+  m.attr("HAS_OCTOMAP") = false;
+#endif
 }

@@ -6,15 +6,10 @@
 #include <string>
 
 #include "gridnav/grid.hpp"
+#include "gridnav/parse_error.hpp"
 #include "gridnav/status.hpp"
 
 namespace gridnav {
-
-/// Where and why a parse failed.
-struct ParseError {
-  int line = 0;         ///< 1-based line number (0 when not line-specific)
-  std::string message;  ///< readable reason
-};
 
 /// Parses a MovingAI `.map` text (LF or CRLF). `.`, `G`, `S` are free; `@`, `O`, `T`, `W` blocked.
 /// Row y of the file is grid row y (no flip). Returns Success or ParseError with `err` filled.

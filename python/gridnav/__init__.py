@@ -8,6 +8,8 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
+from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
+from .octomap import load_octomap
 
 __version__ = "0.1.0"
 
@@ -21,7 +23,13 @@ __all__ = [
     "PlanResult",
     "Scenario",
     "Status",
+    "load_image_map",
     "load_map",
+    "load_octomap",
+    "load_ros_map",
+    "read_ros_map",
+    "RosMap",
+    "save_map",
     "load_scenarios",
     "path_metrics",
 ]
