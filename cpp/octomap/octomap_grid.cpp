@@ -5,6 +5,7 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <sstream>
 
@@ -77,6 +78,15 @@ struct NodeWalker {
     why = "corrupt node data: the tree is deeper than octomap's 16 levels (at byte " + std::to_string(pos) + ")";
     return false;
   }
+};
+
+// Silences std::cerr while octomap reads an already validated buffer: its readers print informational
+// lines ("Reading binary octree type OcTree") on every call, which would clutter CLI output.
+struct QuietCerr {
+  std::streambuf* old;
+  std::ostringstream sink;
+  QuietCerr() : old(std::cerr.rdbuf(sink.rdbuf())) {}
+  ~QuietCerr() { std::cerr.rdbuf(old); }
 };
 
 }  // namespace
@@ -162,6 +172,7 @@ Status read_octree_buffer(const char* data, std::size_t size, std::unique_ptr<oc
   const Status st = check_octree_buffer(data, size, info, err);
   if (st != Status::Success) return st;
   try {
+    QuietCerr quiet;
     std::istringstream ss(std::string(data, size), std::ios::in | std::ios::binary);
     if (info.binary) {
       auto t = std::make_unique<octomap::OcTree>(info.resolution_m);
@@ -196,6 +207,8 @@ Status project_octree(const octomap::OcTree& tree, const OctomapProjection& p, G
   // 1. Parameters and the x-y footprint of the tree's bounding box.
   if (!std::isfinite(p.z_min_m) || !std::isfinite(p.z_max_m) || p.z_min_m > p.z_max_m)
     return fail(err, 0, "need finite z_min <= z_max", Status::InvalidArgument);
+  if (!(p.resolution_m >= 0.0) || !std::isfinite(p.resolution_m))
+    return fail(err, 0, "resolution must be positive (or 0 for the tree's)", Status::InvalidArgument);
   const double res = p.resolution_m > 0.0 ? p.resolution_m : tree.getResolution();
   if (!std::isfinite(res) || !(res > 0.0)) return fail(err, 0, "resolution must be a positive number", Status::InvalidArgument);
   if (tree.size() == 0) return fail(err, 0, "the tree is empty (no leaves)", Status::InvalidArgument);
