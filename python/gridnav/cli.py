@@ -12,7 +12,7 @@ import sys
 from typing import List, Optional
 
 # Sub-command modules, in the order `gridnav --help` lists them.
-COMMANDS = ["bench", "demo"]
+COMMANDS = ["bench", "demo", "plan"]
 
 
 def build_parser() -> argparse.ArgumentParser:
