@@ -14,12 +14,11 @@ grid row 0 is the image's bottom row (y grows upward); a non-zero origin yaw is 
 
 from __future__ import annotations
 
-import math
 import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Dict, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Sequence, Union
 
 import numpy as np
 
