@@ -203,6 +203,30 @@ std::string fmt_double(double v) {
   return b;
 }
 
+// True when s is well-formed UTF-8 (no overlongs, surrogates or code points above U+10FFFF).
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned cp = 0;
+    if (c < 0x80) { ++i; continue; }
+    if (c >= 0xC2 && c <= 0xDF) { n = 1; cp = c & 0x1Fu; }
+    else if (c >= 0xE0 && c <= 0xEF) { n = 2; cp = c & 0x0Fu; }
+    else if (c >= 0xF0 && c <= 0xF4) { n = 3; cp = c & 0x07u; }
+    else return false;
+    if (i + static_cast<std::size_t>(n) >= s.size()) return false;  // need bytes i+1 .. i+n
+    for (int k = 1; k <= n; ++k) {
+      const unsigned char d = static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]);
+      if ((d & 0xC0u) != 0x80u) return false;
+      cp = (cp << 6) | (d & 0x3Fu);
+    }
+    if ((n == 2 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 3 && (cp < 0x10000 || cp > 0x10FFFF))) return false;
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+
 const char* const kKeys[] = {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"};
 constexpr int kNumKeys = 7;
 
@@ -240,6 +264,7 @@ Status parse_ros_map_yaml(const char* data, std::size_t size, RosMapMeta& out, P
     for (char c : s)
       if ((static_cast<unsigned char>(c) < 32 && c != '\t') || c == 127)
         return fail(err, line_no, "control character in the file (not a YAML text file?)");
+    if (!valid_utf8(s)) return fail(err, line_no, "invalid UTF-8 (YAML files are UTF-8 text)");
     std::size_t i = 0;
     while (i < s.size() && is_ws(s[i])) ++i;
     if (i == s.size() || s[i] == '#') continue;  // blank or comment line

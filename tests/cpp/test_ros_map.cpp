@@ -119,6 +119,7 @@ TEST(RosYaml, ErrorsNameTheLine) {
   expect_error("", 0, "not a map_server YAML");
   expect_error("# only comments\n\n", 2, "not a map_server YAML");
   expect_error(std::string("image: a\0b.pgm\n", 15), 1, "control character");
+  expect_error("resolution: 1\nimage: caf\xc3\xa9\xff.pgm\n", 2, "invalid UTF-8");
   expect_error("image: a.pgm\nresolution: nan\norigin: [0,0,0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.1\n", 2, "finite");
 }
 
