@@ -83,8 +83,8 @@ struct NodeWalker {
 // Silences std::cerr while octomap reads an already validated buffer: its readers print informational
 // lines ("Reading binary octree type OcTree") on every call, which would clutter CLI output.
 struct QuietCerr {
+  std::ostringstream sink;  // declared (so constructed) before `old` reads its buffer
   std::streambuf* old;
-  std::ostringstream sink;
   QuietCerr() : old(std::cerr.rdbuf(sink.rdbuf())) {}
   ~QuietCerr() { std::cerr.rdbuf(old); }
 };
