@@ -137,3 +137,14 @@ def test_no_path_exits_1(tmp_path, capsys):
     np.save(tmp_path / "wall.npy", a)
     rc, out, err = run(capsys, ["plan", str(tmp_path / "wall.npy"), "--start", "0,0", "--goal", "4,4"])
     assert rc == 1 and "NO_PATH" in out
+
+
+def test_truncated_octomap_and_malformed_yaml_exit_2(maps_dir, tmp_path, capsys):
+    t = tmp_path / "cut.bt"
+    t.write_bytes((maps_dir / "octomap/geb079.bt").read_bytes()[:5000])
+    rc, out, err = run(capsys, ["plan", str(t), "--start", "1,1", "--goal", "2,2", "--z-min", "0", "--z-max", "1"])
+    assert rc == 2 and "truncated" in err and str(t) in err and "Traceback" not in err
+    y = tmp_path / "bad.yaml"
+    y.write_text("image: a.pgm\n  resolution: 1\n")
+    rc, out, err = run(capsys, ["plan", str(y), "--start", "1,1", "--goal", "2,2"])
+    assert rc == 2 and f"{y}:2:" in err
