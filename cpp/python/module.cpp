@@ -9,4 +9,10 @@ PYBIND11_MODULE(_core, m) {
   gridnav_py::bind_movingai(m);
   gridnav_py::bind_concave(m);
   gridnav_py::bind_hho(m);
+  gridnav_py::bind_ros_map(m);
+#ifdef GRIDNAV_HAS_OCTOMAP
+  gridnav_py::bind_octomap(m);
+#else
+  m.attr("HAS_OCTOMAP") = false;
+#endif
 }

@@ -10,6 +10,8 @@ from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 from .hho import HHO
+from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
+from .octomap import load_octomap
 
 __version__ = "0.1.0"
 
@@ -28,7 +30,13 @@ __all__ = [
     "PlanResult",
     "Scenario",
     "Status",
+    "load_image_map",
     "load_map",
+    "load_octomap",
+    "load_ros_map",
+    "read_ros_map",
+    "RosMap",
+    "save_map",
     "load_scenarios",
     "path_metrics",
 ]
