@@ -6,6 +6,10 @@ option(GRIDNAV_BUILD_PYTHON "Build the pybind11 extension gridnav._core" OFF)
 option(GRIDNAV_BUILD_TESTS "Build the GoogleTest unit tests (ctest)" ON)
 option(GRIDNAV_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GRIDNAV_CORE_ONLY "Build only gridnav::core (embedded / cross builds: no Eigen, OctoMap, Python)" OFF)
+option(GRIDNAV_BUILD_FUZZ "Build the fuzz harnesses in fuzz/ (corpus replay under ctest)" OFF)
+option(GRIDNAV_LIBFUZZER "Link the fuzz harnesses with libFuzzer (clang; implies GRIDNAV_BUILD_FUZZ)" OFF)
+option(GRIDNAV_BUILD_EXAMPLES "Build the C++ examples in examples/ (run under ctest)" OFF)
+option(GRIDNAV_TEST_CONSUMER "Add a ctest test that installs gridnav and builds tests/consumer against it" OFF)
 find_package(octomap QUIET)
 set(_octomap_default OFF)
 if(octomap_FOUND AND NOT GRIDNAV_CORE_ONLY)
@@ -25,6 +29,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(GRIDNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(GRIDNAV_LIBFUZZER)
+  set(GRIDNAV_BUILD_FUZZ ON)
+  # Coverage instrumentation for everything (the core included); the harnesses link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)
@@ -82,6 +92,25 @@ endif()
 if(GRIDNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
+endif()
+
+# ---- fuzz harnesses, examples, installed-package consumer test ------------------------------------
+if(GRIDNAV_BUILD_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
+if(GRIDNAV_BUILD_EXAMPLES)
+  enable_testing()
+  add_subdirectory(examples)
+endif()
+if(GRIDNAV_TEST_CONSUMER AND NOT CMAKE_CROSSCOMPILING)
+  enable_testing()
+  add_test(NAME consumer_find_package
+    COMMAND ${CMAKE_COMMAND} -DGRIDNAV_BUILD_DIR=${CMAKE_BINARY_DIR} -DGRIDNAV_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DCONSUMER_GENERATOR=${CMAKE_GENERATOR} -DCONSUMER_MAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+            -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCONSUMER_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+            -DCONSUMER_SANITIZE=${GRIDNAV_SANITIZE}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
 endif()
 
 # ---- install + export (C++ users: find_package(gridnav)) ------------------------------------

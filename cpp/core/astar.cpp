@@ -279,7 +279,7 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
   }
   const int gx = goal.x, gy = goal.y;
   // Weight policy (L(d) tables are small: one entry per column or row distance).
-  std::vector<double> table;
+  std::vector<double>& table = weight_table_;  // member: its capacity is reused (no allocation per query)
   bool tabulated = false;
   TableW tw{nullptr, 0, true};
   if (params_.weight_mode == WeightMode::DynamicX) {
@@ -412,7 +412,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
     char buf[200];
     if (out.status == Status::NoPath)
       std::snprintf(buf, sizeof buf, "no path from (%d, %d) to (%d, %d): the goal is not reachable (%llu nodes expanded)",
-                    start.x, start.y, goal.x, goal.y, static_cast<unsigned long long>(expansions));
+                    int(start.x), int(start.y), int(goal.x), int(goal.y), static_cast<unsigned long long>(expansions));
     else
       std::snprintf(buf, sizeof buf, "search budget exceeded after %llu expansions",
                     static_cast<unsigned long long>(expansions));

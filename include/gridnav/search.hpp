@@ -118,6 +118,10 @@ class AStarPlanner {
 
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
+  /// Pre-sizes the open list to `entries` (24 bytes each) so that queries whose open list stays below it
+  /// never allocate (the open list otherwise grows to its high-water mark; lazy deletion: <= one entry per
+  /// relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
+  void reserve_open_list(std::size_t entries) { heap_.reserve(entries); }
 
   /// One open-list entry (public for the implementation's heap).
   struct HeapEntry {
@@ -153,6 +157,7 @@ class AStarPlanner {
   std::vector<std::int64_t> swept_off_;
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;
+  std::vector<double> weight_table_;  // L(d) per |d| (DynamicX), reused across queries
   std::uint32_t search_ = 0;
 };
 

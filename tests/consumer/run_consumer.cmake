@@ -1,0 +1,23 @@
+# ctest driver (cmake -P): installs the gridnav build tree into a staging prefix, then configures,
+# builds and runs tests/consumer against it with find_package(gridnav). Fails on any step.
+set(stage ${GRIDNAV_BUILD_DIR}/consumer/stage)
+set(bin ${GRIDNAV_BUILD_DIR}/consumer/build)
+file(REMOVE_RECURSE ${stage} ${bin})
+function(step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "consumer: ${what} failed (${rc})")
+  endif()
+endfunction()
+step("cmake --install" ${CMAKE_COMMAND} --install ${GRIDNAV_BUILD_DIR} --prefix ${stage})
+set(args -S ${GRIDNAV_SOURCE_DIR}/tests/consumer -B ${bin} -G ${CONSUMER_GENERATOR} -DCMAKE_PREFIX_PATH=${stage}
+    -DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER} -DCMAKE_BUILD_TYPE=${CONSUMER_BUILD_TYPE})
+if(CONSUMER_MAKE_PROGRAM)
+  list(APPEND args -DCMAKE_MAKE_PROGRAM=${CONSUMER_MAKE_PROGRAM})
+endif()
+if(CONSUMER_SANITIZE)
+  list(APPEND args "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
+step("configure" ${CMAKE_COMMAND} ${args})
+step("build" ${CMAKE_COMMAND} --build ${bin})
+step("run" ${bin}/consumer)
