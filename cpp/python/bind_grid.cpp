@@ -66,6 +66,18 @@ std::pair<double, double> as_pair(const py::handle& obj, const char* name) {
   return {v[0], v[1]};
 }
 
+// A real number (int, float, numpy scalar; not bool or str) that must be finite (and > 0 when positive).
+double as_real(const py::handle& obj, const char* name, bool positive) {
+  if (py::isinstance<py::bool_>(obj) || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj) ||
+      !py::hasattr(obj, "__float__"))
+    throw py::type_error(std::string(name) + " must be a number, got " + std::string(py::repr(obj)));
+  const double v = py::cast<double>(obj.attr("__float__")());
+  if (!std::isfinite(v) || (positive && !(v > 0.0)))
+    throw py::value_error(std::string(name) + (positive ? " must be a positive finite number, got " : " must be finite, got ") +
+                          std::string(py::repr(obj)));
+  return v;
+}
+
 double as_finite(double v, const char* name, bool positive) {
   if (!std::isfinite(v) || (positive && !(v > 0.0)))
     throw py::value_error(std::string(name) + (positive ? " must be a positive finite number, got " : " must be finite, got ") +
@@ -73,10 +85,10 @@ double as_finite(double v, const char* name, bool positive) {
   return v;
 }
 
-Grid make_grid(const py::object& occupied, double resolution, const py::object& origin, double yaw,
-               const py::object& unknown) {
-  as_finite(resolution, "resolution", true);
-  as_finite(yaw, "origin_yaw", false);
+Grid make_grid(const py::object& occupied, const py::object& resolution_obj, const py::object& origin,
+               const py::object& yaw_obj, const py::object& unknown) {
+  const double resolution = as_real(resolution_obj, "resolution", true);
+  const double yaw = as_real(yaw_obj, "origin_yaw", false);
   auto o = as_pair(origin, "origin");
   auto occ = as_mask(occupied, "occupied");
   const int h = static_cast<int>(occ.shape(0)), w = static_cast<int>(occ.shape(1));
@@ -111,9 +123,12 @@ py::array_t<bool> mask_of(const Grid& g, std::uint8_t value) {
 int as_index(const py::handle& v, const char* name) {
   if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__index__"))
     throw py::type_error(std::string(name) + " must be an integer cell index, got " + std::string(py::repr(v)));
-  const long long x = py::cast<long long>(v.attr("__index__")());
-  if (x < std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
-  if (x > std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
+  py::object idx = v.attr("__index__")();
+  int overflow = 0;
+  const long long x = PyLong_AsLongLongAndOverflow(idx.ptr(), &overflow);
+  // Out-of-range values saturate (so they stay out of bounds) instead of failing the cast.
+  if (overflow < 0 || x < std::numeric_limits<int>::min()) return std::numeric_limits<int>::min();
+  if (overflow > 0 || x > std::numeric_limits<int>::max()) return std::numeric_limits<int>::max();
   return static_cast<int>(x);
 }
 
@@ -138,8 +153,9 @@ void bind_grid(py::module_& m) {
                    "2-D occupancy grid. `occupied` is indexed [y, x] (nonzero = blocked); the centre of cell (x, y)\n"
                    "is origin + R(origin_yaw) @ ((x + 0.5) * resolution, (y + 0.5) * resolution), metres.\n"
                    "`unknown` (optional mask) marks unobserved cells, which planners treat as blocked unless asked.")
-      .def(py::init(&make_grid), py::arg("occupied"), py::arg("resolution") = 1.0,
-           py::arg("origin") = py::make_tuple(0.0, 0.0), py::arg("origin_yaw") = 0.0, py::arg("unknown") = py::none())
+      .def(py::init(&make_grid), py::arg("occupied"), py::arg("resolution") = py::float_(1.0),
+           py::arg("origin") = py::make_tuple(0.0, 0.0), py::arg("origin_yaw") = py::float_(0.0),
+           py::arg("unknown") = py::none())
       .def_property_readonly("width", &Grid::width, "number of columns (x)")
       .def_property_readonly("height", &Grid::height, "number of rows (y)")
       .def_property_readonly("shape", [](const Grid& g) { return py::make_tuple(g.height(), g.width()); },
@@ -174,27 +190,32 @@ void bind_grid(py::module_& m) {
            [](const Grid& g, const py::object& x, const py::object& y) { return g.in_bounds(as_index(x, "x"), as_index(y, "y")); },
            py::arg("x"), py::arg("y"))
       .def("cell_to_world",
-           [](const Grid& g, double x, double y) {
-             as_finite(x, "x", false);
-             as_finite(y, "y", false);
+           [](const Grid& g, const py::object& xo, const py::object& yo) {
+             const double x = as_real(xo, "x", false), y = as_real(yo, "y", false);
              Point2 p = g.cell_to_world(x, y);
              return py::make_tuple(p.x, p.y);
            },
            py::arg("x"), py::arg("y"), "world coordinates (m) of the centre of cell (x, y)")
       .def("world_to_cell",
-           [](const Grid& g, double x, double y) {
-             as_finite(x, "x", false);
-             as_finite(y, "y", false);
+           [](const Grid& g, const py::object& xo, const py::object& yo) {
+             const double x = as_real(xo, "x", false), y = as_real(yo, "y", false);
              Cell2 c = g.world_to_cell({x, y});
              return py::make_tuple(c.x, c.y);
            },
            py::arg("x"), py::arg("y"), "cell (x, y) containing the world point (m); may be out of bounds")
-      .def("count", [](const Grid& g, int v) { return g.count(static_cast<std::uint8_t>(v)); }, py::arg("state"),
+      .def("count",
+           [](const Grid& g, const py::object& state) {
+             const int v = as_index(state, "state");
+             if (v < 0 || v > 2) throw py::value_error("state must be FREE (0), OCCUPIED (1) or UNKNOWN (2), got " + std::string(py::repr(state)));
+             return g.count(static_cast<std::uint8_t>(v));
+           },
+           py::arg("state"),
            "number of cells with the given state (FREE, OCCUPIED, UNKNOWN)")
       .def("copy", [](const Grid& g) { return Grid(g); }, "a deep copy")
       .def("set_cell",
-           [](Grid& g, const py::object& x, const py::object& y, int state) {
+           [](Grid& g, const py::object& x, const py::object& y, const py::object& state_obj) {
              const int xi = as_index(x, "x"), yi = as_index(y, "y");
+             const int state = as_index(state_obj, "state");
              if (!g.in_bounds(xi, yi))
                throw py::value_error("cell (" + std::to_string(xi) + ", " + std::to_string(yi) + ") is outside the " +
                                      std::to_string(g.width()) + " x " + std::to_string(g.height()) + " grid");

@@ -106,6 +106,8 @@ def _printed_tolerance(text: str) -> float:
 
 def load_scenarios(path: PathLike) -> List[Scenario]:
     """Reads a MovingAI `.scen` file (version 1; tab- or space-separated fields)."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a str or os.PathLike, got {type(path).__name__}")
     raw = _read_bytes(path, "scenario")
     name = os.fspath(path)
     try:

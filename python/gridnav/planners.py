@@ -22,7 +22,7 @@ _HEURISTICS = {
 
 def _budget_params(p: "_core.SearchParams", max_expansions: Optional[int], time_limit_s: Optional[float]) -> None:
     if max_expansions is not None:
-        p.max_expansions = check_int(max_expansions, "max_expansions", minimum=1)
+        p.max_expansions = check_int(max_expansions, "max_expansions", minimum=1, maximum=2**64 - 1)
     if time_limit_s is not None:
         p.time_limit_s = check_real(time_limit_s, "time_limit_s", minimum=0.0, strict=True)
 
@@ -78,7 +78,10 @@ class AStar:
 
 def path_metrics(path: Any, angle_tol_deg: float = 1e-7) -> _core.PathMetrics:
     """Length, nodes, turns and total turning angle (degrees) of an (N, 2) path (cells or metres)."""
-    arr = np.asarray(path)
+    try:
+        arr = np.asarray(path)
+    except ValueError as exc:  # ragged nested sequences
+        raise ValueError(f"path must be a numeric (N, 2) array, got {path!r:.80} ({exc})") from None
     if arr.dtype.kind not in "iuf":
         raise TypeError(f"path must be a numeric (N, 2) array, got dtype {arr.dtype}")
     if arr.ndim != 2 or (arr.shape[0] > 0 and arr.shape[1] != 2):
