@@ -90,8 +90,10 @@ Status parse_movingai_map(const char* data, std::size_t size, Grid& out, ParseEr
   if (height == 0 || width == 0) return error(err, rd.line, "empty map%s (height or width is 0)", "");
   if (height > 65536 || width > 65536) return error(err, rd.line, "map too large%s: %ld cells on a side", "", height > width ? height : width);
 
-  // Never allocate more than the buffer can describe (a corrupt header must not reserve gigabytes).
-  if (static_cast<unsigned long long>(rd.end - rd.p) < static_cast<unsigned long long>(height) * static_cast<unsigned long long>(width))
+  // Never allocate much more than the buffer can describe (a corrupt header must not reserve gigabytes);
+  // small maps go on to the row loop, whose messages name the missing row.
+  const unsigned long long claimed = static_cast<unsigned long long>(height) * static_cast<unsigned long long>(width);
+  if (claimed > (1ull << 20) && static_cast<unsigned long long>(rd.end - rd.p) < claimed)
     return error(err, rd.line + 1, "file too short%s for a %ld-cell map", "", height * width);
 
   // 2. Rows: exactly `height` rows of `width` characters.

@@ -313,7 +313,7 @@ def test_loaders_missing_directory_and_unknown_format(tmp_path):
     "text, words",
     [
         ("", ["missing 'type'"]),
-        ("type octile\nheight 2\nwidth 2\nmap\n..\n", ["too short"]),
+        ("type octile\nheight 2\nwidth 2\nmap\n..\n", ["ends after 1 map rows"]),
         ("type octile\nheight 65536\nwidth 65536\nmap\n....\n", ["too short"]),
         ("type octile\nheight 99999999999\nwidth 2\nmap\n", ["too large"]),
         ("type octile\nheight -3\nwidth 2\nmap\n", ["height"]),

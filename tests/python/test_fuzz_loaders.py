@@ -106,7 +106,7 @@ def test_mutations_reach_both_outcomes(tmp_path):
     p = tmp_path / "fuzz.map"
     p.write_bytes(VALID_MAP)
     assert gridnav.load_map(p).shape == (6, 8)
-    p.write_bytes(VALID_MAP.replace(b"height 6", b"height 65536"))
+    p.write_bytes(VALID_MAP.replace(b"height 6", b"height 65536").replace(b"width 8", b"width 65536"))
     try:
         gridnav.load_map(p)
         raise AssertionError("expected ValueError")
