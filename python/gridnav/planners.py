@@ -41,7 +41,12 @@ class AStar:
         time_limit_s: stop with BUDGET_EXCEEDED after this much wall-clock time (None = no limit).
         unknown_is_free: plan through unknown cells.
 
-    A planner object keeps its search buffers between queries; use one object per thread.
+    A planner object keeps its search buffers between queries; use one object per thread (planning
+    releases the GIL; a Grid may be shared read-only, see docs/threading.md).
+
+    When a budget stops the search the result has status BUDGET_EXCEEDED, `expansions` and `time_s`
+    of the work done and a message; no partial path (empty `path`, `cost` 0). The time limit is checked
+    every 1024 expansions.
     """
 
     def __init__(self, neighborhood: int = 8, corner_cutting: bool = False, heuristic: str = "auto",
