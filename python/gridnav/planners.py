@@ -22,7 +22,7 @@ _HEURISTICS = {
 
 def _budget_params(p: "_core.SearchParams", max_expansions: Optional[int], time_limit_s: Optional[float]) -> None:
     if max_expansions is not None:
-        p.max_expansions = check_int(max_expansions, "max_expansions", minimum=1)
+        p.max_expansions = check_int(max_expansions, "max_expansions", minimum=1, maximum=2**64 - 1)
     if time_limit_s is not None:
         p.time_limit_s = check_real(time_limit_s, "time_limit_s", minimum=0.0, strict=True)
 
@@ -41,7 +41,12 @@ class AStar:
         time_limit_s: stop with BUDGET_EXCEEDED after this much wall-clock time (None = no limit).
         unknown_is_free: plan through unknown cells.
 
-    A planner object keeps its search buffers between queries; use one object per thread.
+    A planner object keeps its search buffers between queries; use one object per thread (planning
+    releases the GIL; a Grid may be shared read-only, see docs/threading.md).
+
+    When a budget stops the search the result has status BUDGET_EXCEEDED, `expansions` and `time_s`
+    of the work done and a message; no partial path (empty `path`, `cost` 0). The time limit is checked
+    every 1024 expansions.
     """
 
     def __init__(self, neighborhood: int = 8, corner_cutting: bool = False, heuristic: str = "auto",
@@ -78,7 +83,10 @@ class AStar:
 
 def path_metrics(path: Any, angle_tol_deg: float = 1e-7) -> _core.PathMetrics:
     """Length, nodes, turns and total turning angle (degrees) of an (N, 2) path (cells or metres)."""
-    arr = np.asarray(path)
+    try:
+        arr = np.asarray(path)
+    except ValueError as exc:  # ragged nested sequences
+        raise ValueError(f"path must be a numeric (N, 2) array, got {path!r:.80} ({exc})") from None
     if arr.dtype.kind not in "iuf":
         raise TypeError(f"path must be a numeric (N, 2) array, got dtype {arr.dtype}")
     if arr.ndim != 2 or (arr.shape[0] > 0 and arr.shape[1] != 2):
