@@ -77,7 +77,7 @@ double escaping_energy(double e0, int t, int iterations, double energy_scale) {
 }
 
 // ---- exact segment traversal ----------------------------------------------------------------------
-int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free) {
+SegmentCollision segment_collision(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free) {
   // Shift to the corner convention: cell (x, y) spans [x, x+1) x [y, y+1).
   const double ax = p0.x + 0.5, ay = p0.y + 0.5, bx = p1.x + 0.5, by = p1.y + 0.5;
   int ix = static_cast<int>(std::floor(ax)), iy = static_cast<int>(std::floor(ay));
@@ -89,17 +89,23 @@ int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_i
   double tmy = sy > 0 ? (iy + 1 - ay) / dy : (sy < 0 ? (ay - iy) / -dy : inf);
   const double tdx = sx ? 1.0 / std::fabs(dx) : inf, tdy = sy ? 1.0 / std::fabs(dy) : inf;
   constexpr double kEps = 1e-12;
-  int blocked = 0;
+  SegmentCollision out;
+  double t_in = 0.0, t_blocked = 0.0;  // segment parameter where the current cell is entered; blocked total
   const int max_steps = std::abs(jx - ix) + std::abs(jy - iy) + 2;
   for (int step = 0; step <= max_steps; ++step) {
-    blocked += cell_blocked(grid, ix, iy, unknown_is_free);
-    if (ix == jx && iy == jy) break;
+    const bool here = cell_blocked(grid, ix, iy, unknown_is_free);
+    out.cells += here;
+    if (ix == jx && iy == jy) {
+      if (here) t_blocked += 1.0 - t_in;
+      break;
+    }
     const double tnext = tmx < tmy ? tmx : tmy;
+    if (here) t_blocked += std::fmax(0.0, std::fmin(tnext, 1.0) - t_in);
     if (tnext > 1.0 + kEps) break;
     if (std::fabs(tmx - tmy) <= kEps) {
-      // Through a corner: the two cells beside it touch the segment too (no corner cutting).
-      blocked += cell_blocked(grid, ix + sx, iy, unknown_is_free);
-      blocked += cell_blocked(grid, ix, iy + sy, unknown_is_free);
+      // Through a corner: the two cells beside it touch the segment too (no corner cutting), with no length.
+      out.cells += cell_blocked(grid, ix + sx, iy, unknown_is_free);
+      out.cells += cell_blocked(grid, ix, iy + sy, unknown_is_free);
       ix += sx;
       iy += sy;
       tmx += tdx;
@@ -111,8 +117,14 @@ int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_i
       iy += sy;
       tmy += tdy;
     }
+    t_in = tnext;
   }
-  return blocked;
+  out.length = t_blocked * std::hypot(dx, dy);
+  return out;
+}
+
+int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free) {
+  return segment_collision(grid, p0, p1, unknown_is_free).cells;
 }
 
 // ---- planner ----------------------------------------------------------------------------------------
@@ -120,8 +132,10 @@ Status HhoParams::validate() const {
   if (hawks < 2 || hawks > 100000) return Status::InvalidArgument;
   if (iterations < 1 || iterations > 10000000) return Status::InvalidArgument;
   if (waypoints < 1 || waypoints > 10000) return Status::InvalidArgument;
-  for (double v : {segment_penalty, cell_penalty, energy_scale, jump_scale, levy_scale})
+  for (double v : {segment_penalty, cell_penalty, length_penalty, energy_scale, jump_scale, levy_scale, init_spread})
     if (!std::isfinite(v) || v < 0.0) return Status::InvalidArgument;
+  if (init != HhoInit::Uniform && init != HhoInit::Line) return Status::InvalidArgument;
+  if (encoding != HhoEncoding::Points && encoding != HhoEncoding::Offsets) return Status::InvalidArgument;
   if (!std::isfinite(levy_beta) || levy_beta <= 0.0 || levy_beta > 2.0) return Status::InvalidArgument;
   return Status::Success;
 }
@@ -152,8 +166,19 @@ void HhoPlanner::decode(const double* x) {
   const int k = params_.waypoints;
   decoded_.resize(static_cast<std::size_t>(k) + 2);
   decoded_[0] = start_;
-  for (int i = 0; i < k; ++i) decoded_[i + 1] = Point2{x[2 * i] + off_x_, x[2 * i + 1] + off_y_};
   decoded_[k + 1] = goal_;
+  if (params_.encoding == HhoEncoding::Offsets) {
+    // Station i/(K+1) of start -> goal, moved x[i] cells along the normal, clamped to the map.
+    const double wx = grid_->width() - 1.0, wy = grid_->height() - 1.0;
+    for (int i = 0; i < k; ++i) {
+      const double f = static_cast<double>(i + 1) / (k + 1);
+      const double px = start_.x + f * (goal_.x - start_.x) + x[i] * nx_;
+      const double py = start_.y + f * (goal_.y - start_.y) + x[i] * ny_;
+      decoded_[i + 1] = Point2{std::fmin(std::fmax(px, 0.0), wx), std::fmin(std::fmax(py, 0.0), wy)};
+    }
+    return;  // already ordered along start -> goal
+  }
+  for (int i = 0; i < k; ++i) decoded_[i + 1] = Point2{x[2 * i] + off_x_, x[2 * i + 1] + off_y_};
   if (!params_.sort_waypoints) return;
   // Insertion sort of the K interior points by their projection on start -> goal (K is small).
   const double ux = goal_.x - start_.x, uy = goal_.y - start_.y;
@@ -169,31 +194,38 @@ void HhoPlanner::decode(const double* x) {
   }
 }
 
+namespace {
+// Length + penalties of a polyline; `feasible` tells whether no segment sweeps a blocked cell.
+double polyline_fitness(const Grid& grid, const std::vector<Point2>& w, const HhoParams& prm, bool& feasible) {
+  double len = 0.0, inside = 0.0;
+  int bad_segments = 0, bad_cells = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const Point2 a = w[i - 1], b = w[i];
+    len += std::hypot(b.x - a.x, b.y - a.y);
+    const SegmentCollision c = segment_collision(grid, a, b, prm.unknown_is_free);
+    bad_cells += c.cells;
+    bad_segments += c.cells > 0;
+    inside += c.length;
+  }
+  feasible = bad_cells == 0;
+  return len + prm.segment_penalty * bad_segments + prm.cell_penalty * bad_cells + prm.length_penalty * inside;
+}
+}  // namespace
+
 double HhoPlanner::fitness(const double* x) {
   ++evaluations_;
   decode(x);
-  double len = 0.0;
-  int bad_segments = 0, bad_cells = 0;
-  for (std::size_t i = 1; i < decoded_.size(); ++i) {
-    const Point2 a = decoded_[i - 1], b = decoded_[i];
-    len += std::hypot(b.x - a.x, b.y - a.y);
-    const int c = segment_blocked_cells(*grid_, a, b, params_.unknown_is_free);
-    bad_cells += c;
-    bad_segments += c > 0;
+  const double f = polyline_fitness(*grid_, decoded_, params_, last_feasible_);
+  if (params_.keep_feasible && last_feasible_ && f < feasible_fit_) {
+    feasible_fit_ = f;
+    for (std::size_t j = 0; j < feasible_.size(); ++j) feasible_[j] = x[j];
   }
-  return len + params_.segment_penalty * bad_segments + params_.cell_penalty * bad_cells;
+  return f;
 }
 
 double HhoPlanner::fitness_of(const Grid& grid, const std::vector<Point2>& polyline) const {
-  double len = 0.0;
-  int bad_segments = 0, bad_cells = 0;
-  for (std::size_t i = 1; i < polyline.size(); ++i) {
-    len += std::hypot(polyline[i].x - polyline[i - 1].x, polyline[i].y - polyline[i - 1].y);
-    const int b = segment_blocked_cells(grid, polyline[i - 1], polyline[i], params_.unknown_is_free);
-    bad_cells += b;
-    bad_segments += b > 0;
-  }
-  return len + params_.segment_penalty * bad_segments + params_.cell_penalty * bad_cells;
+  bool feasible = false;
+  return polyline_fitness(grid, polyline, params_, feasible);
 }
 
 PlanResult HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
@@ -235,7 +267,8 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   rng_.reseed(params_.seed);
   evaluations_ = 0;
   const int n = params_.hawks, k = params_.waypoints, T = params_.iterations;
-  const std::size_t d = static_cast<std::size_t>(2 * k);
+  const bool offsets = params_.encoding == HhoEncoding::Offsets;
+  const std::size_t d = static_cast<std::size_t>(offsets ? k : 2 * k);
   const double wx = grid.width() - 1.0, wy = grid.height() - 1.0;
   off_x_ = params_.centered_frame ? wx / 2.0 : 0.0;
   off_y_ = params_.centered_frame ? wy / 2.0 : 0.0;
@@ -245,6 +278,19 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
     lb_[j] = -(j % 2 ? off_y_ : off_x_);
     ub_[j] = lb_[j] + (j % 2 ? wy : wx);
   }
+  if (offsets) {
+    // Offsets: bounds +-R, R = the largest distance of a map corner from the start -> goal line.
+    const double ux = goal_.x - start_.x, uy = goal_.y - start_.y, ul = std::hypot(ux, uy);
+    nx_ = -uy / ul;
+    ny_ = ux / ul;
+    double rmax = 0.0;
+    for (const Point2 c : {Point2{0.0, 0.0}, Point2{wx, 0.0}, Point2{0.0, wy}, Point2{wx, wy}})
+      rmax = std::fmax(rmax, std::fabs((c.x - start_.x) * nx_ + (c.y - start_.y) * ny_));
+    for (std::size_t j = 0; j < d; ++j) {
+      lb_[j] = -rmax;
+      ub_[j] = rmax;
+    }
+  }
   pop_.assign(static_cast<std::size_t>(n) * d, 0.0);
   prev_.assign(pop_.size(), 0.0);
   fit_.assign(static_cast<std::size_t>(n), 0.0);
@@ -252,12 +298,44 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   mean_.assign(d, 0.0);
   y_.assign(d, 0.0);
   z_.assign(d, 0.0);
+  feasible_.assign(d, 0.0);
+  feasible_fit_ = std::numeric_limits<double>::infinity();
   history_.reserve(static_cast<std::size_t>(T));
   double rabbit_fit = std::numeric_limits<double>::infinity();
 
-  // 2. Initial population: uniform in [LB, UB] per dimension.
-  for (int i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < d; ++j) pop_[i * d + j] = lb_[j] + rng_.uniform() * (ub_[j] - lb_[j]);
+  // 2. Initial population: uniform in [LB, UB] per dimension, or spread along start -> goal plus noise.
+  if (params_.init == HhoInit::Line && offsets) {
+    for (int i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < d; ++j) pop_[i * d + j] = params_.init_spread * (2.0 * rng_.uniform() - 1.0);
+      clamp(&pop_[i * d]);
+    }
+  } else if (params_.init == HhoInit::Line) {
+    const double s = params_.init_spread;
+    for (int i = 0; i < n; ++i) {
+      double* x = &pop_[i * d];
+      for (int w = 0; w < k; ++w) {
+        const double f = static_cast<double>(w + 1) / (k + 1);
+        x[2 * w] = start_.x + f * (goal_.x - start_.x) - off_x_ + s * (2.0 * rng_.uniform() - 1.0);
+        x[2 * w + 1] = start_.y + f * (goal_.y - start_.y) - off_y_ + s * (2.0 * rng_.uniform() - 1.0);
+      }
+      clamp(x);
+    }
+  } else {
+    for (int i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < d; ++j) pop_[i * d + j] = lb_[j] + rng_.uniform() * (ub_[j] - lb_[j]);
+  }
+  init_pop_.assign(static_cast<std::size_t>(n) * 2 * k, 0.0);
+  if (offsets) {
+    for (int i = 0; i < n; ++i) {
+      decode(&pop_[i * d]);
+      for (int w = 0; w < k; ++w) {
+        init_pop_[(i * k + w) * 2] = decoded_[w + 1].x;
+        init_pop_[(i * k + w) * 2 + 1] = decoded_[w + 1].y;
+      }
+    }
+  } else {
+    for (std::size_t j = 0; j < pop_.size(); ++j) init_pop_[j] = pop_[j] + (j % 2 ? off_y_ : off_x_);
+  }
 
   for (int t = 0; t < T; ++t) {
     // 3. Evaluate every hawk (clamped to the bounds) and update the rabbit (best so far).
@@ -334,12 +412,19 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   }
 
   // 5. The rabbit is the answer; it is a path only if no segment sweeps a blocked cell.
+  // With keep_feasible, a colliding rabbit is replaced by the shortest collision-free polyline evaluated.
   out.expansions = evaluations_;
   decode(rabbit_.data());
-  out.waypoints = decoded_;
   int blocked = 0;
-  for (std::size_t i = 1; i < out.waypoints.size(); ++i)
-    blocked += segment_blocked_cells(grid, out.waypoints[i - 1], out.waypoints[i], unk);
+  for (std::size_t i = 1; i < decoded_.size(); ++i)
+    blocked += segment_blocked_cells(grid, decoded_[i - 1], decoded_[i], unk);
+  if (blocked > 0 && params_.keep_feasible && std::isfinite(feasible_fit_)) {
+    decode(feasible_.data());
+    blocked = 0;
+    for (std::size_t i = 1; i < decoded_.size(); ++i)
+      blocked += segment_blocked_cells(grid, decoded_[i - 1], decoded_[i], unk);
+  }
+  out.waypoints = decoded_;
   grid_ = nullptr;
   best_ = out.waypoints;
   if (blocked > 0) {

@@ -6,6 +6,12 @@ namespace gridnav_py {
 using namespace gridnav;
 
 void bind_hho(py::module_& m) {
+  py::enum_<HhoEncoding>(m, "HhoEncoding", "How an HHO hawk encodes its waypoints.")
+      .value("POINTS", HhoEncoding::Points)
+      .value("OFFSETS", HhoEncoding::Offsets);
+  py::enum_<HhoInit>(m, "HhoInit", "Initial population of the HHO planner.")
+      .value("UNIFORM", HhoInit::Uniform)
+      .value("LINE", HhoInit::Line);
   py::class_<HhoParams>(m, "HhoParams", "Parameters of the Harris Hawks Optimization planner.")
       .def(py::init<>())
       .def_readwrite("hawks", &HhoParams::hawks)
@@ -13,6 +19,11 @@ void bind_hho(py::module_& m) {
       .def_readwrite("waypoints", &HhoParams::waypoints)
       .def_readwrite("segment_penalty", &HhoParams::segment_penalty)
       .def_readwrite("cell_penalty", &HhoParams::cell_penalty)
+      .def_readwrite("length_penalty", &HhoParams::length_penalty)
+      .def_readwrite("encoding", &HhoParams::encoding)
+      .def_readwrite("init", &HhoParams::init)
+      .def_readwrite("init_spread", &HhoParams::init_spread)
+      .def_readwrite("keep_feasible", &HhoParams::keep_feasible)
       .def_readwrite("energy_scale", &HhoParams::energy_scale)
       .def_readwrite("jump_scale", &HhoParams::jump_scale)
       .def_readwrite("levy_beta", &HhoParams::levy_beta)
@@ -48,6 +59,17 @@ void bind_hho(py::module_& m) {
           },
           "best fitness after each iteration of the last plan (cells)")
       .def_property_readonly(
+          "initial_population",
+          [](const HhoPlanner& p) {
+            const auto& v = p.initial_population();
+            const py::ssize_t k = static_cast<py::ssize_t>(p.params().waypoints);
+            const py::ssize_t n = k > 0 ? static_cast<py::ssize_t>(v.size()) / (2 * k) : 0;
+            py::array_t<double> a({n, k, static_cast<py::ssize_t>(2)});
+            for (std::size_t i = 0; i < v.size(); ++i) a.mutable_data()[i] = v[i];
+            return a;
+          },
+          "initial population of the last plan, (N, K, 2) waypoints in cell coordinates")
+      .def_property_readonly(
           "best_polyline", [](const HhoPlanner& p) { return points_to_array(p.best_polyline()); },
           "best polyline of the last plan (start, waypoints, goal), also when it collides")
       .def(
@@ -70,6 +92,13 @@ void bind_hho(py::module_& m) {
   m.def("escaping_energy", &escaping_energy, py::arg("e0"), py::arg("t"), py::arg("iterations"),
         py::arg("energy_scale") = 2.0);
   m.def("jump_strength", &jump_strength, py::arg("r5"), py::arg("jump_scale") = 2.0);
+  m.def(
+      "segment_blocked_length",
+      [](const Grid& g, double x0, double y0, double x1, double y1, bool unk) {
+        return segment_collision(g, Point2{x0, y0}, Point2{x1, y1}, unk).length;
+      },
+      py::arg("grid"), py::arg("x0"), py::arg("y0"), py::arg("x1"), py::arg("y1"), py::arg("unknown_is_free") = false,
+      "length of the segment inside blocked cells (cells)");
   m.def(
       "segment_blocked_cells",
       [](const Grid& g, double x0, double y0, double x1, double y1, bool unk) {

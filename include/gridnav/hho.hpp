@@ -54,6 +54,28 @@ inline double jump_strength(double r5, double jump_scale = 2.0) { return jump_sc
 /// both cells beside the corner count (no corner cutting). Cells outside the grid count as blocked.
 int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free = false);
 
+/// Blocked cells swept by a segment and the length of the segment inside them.
+struct SegmentCollision {
+  int cells = 0;        ///< blocked cells swept (as segment_blocked_cells)
+  double length = 0.0;  ///< length of the segment inside blocked cells, cells (continuous in the endpoints)
+};
+/// The same exact traversal as segment_blocked_cells, also measuring the length of p0 -> p1 inside blocked
+/// cells (cells touched only at a corner add a cell but no length).
+SegmentCollision segment_collision(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free = false);
+
+/// How a hawk encodes its K waypoints.
+enum class HhoEncoding : std::uint8_t {
+  Points,   ///< 2K free coordinates (x, y) per waypoint (dimension 2K)
+  Offsets,  ///< K signed offsets perpendicular to start -> goal at the stations i/(K+1) of that segment
+            ///< (dimension K; decoded points are clamped to the map; offset 0 = on the straight line)
+};
+
+/// How the initial population is drawn.
+enum class HhoInit : std::uint8_t {
+  Uniform,  ///< every coordinate uniform in [LB, UB] (HHO's default)
+  Line,     ///< waypoint i at start + i/(K+1) (goal - start) plus uniform noise in +-init_spread per coordinate
+};
+
 /// Parameters of the HHO planner (defaults: the optimised-DWA paper's 50 hawks, 200 iterations).
 struct HhoParams {
   int hawks = 50;                  ///< population size N (paper: "particle number" 50)
@@ -61,6 +83,13 @@ struct HhoParams {
   int waypoints = 6;               ///< K, intermediate waypoints per hawk (dimension 2K)
   double segment_penalty = 100.0;  ///< fitness added per segment that sweeps a blocked cell, cells
   double cell_penalty = 10.0;      ///< fitness added per blocked cell swept (gives a gradient out of walls), cells
+  double length_penalty = 0.0;     ///< fitness added per cell of segment length inside blocked cells (continuous
+                                   ///< penalty), cells per cell
+  HhoEncoding encoding = HhoEncoding::Points;  ///< how a hawk encodes its waypoints
+  HhoInit init = HhoInit::Uniform; ///< initial population (uniform in the bounds, or spread along start -> goal)
+  double init_spread = 3.0;        ///< HhoInit::Line: half-width of the uniform noise per coordinate, cells
+  bool keep_feasible = false;      ///< post-check: if the rabbit collides, return the shortest collision-free
+                                   ///< polyline evaluated during the search (if any)
   double energy_scale = 2.0;       ///< beta1 of the paper read as the 2 in E = 2 E0 (1 - t/T), eq. (3)
   double jump_scale = 2.0;         ///< beta2 of the paper read as the 2 in J = 2 (1 - r5), eq. (4)
   double levy_beta = 1.5;          ///< Levy exponent beta of eq. (9)
@@ -101,6 +130,9 @@ class HhoPlanner {
   const std::vector<double>& history() const { return history_; }
   /// Best polyline of the last plan() (start, K waypoints, goal), also when it collides (then not a path).
   const std::vector<Point2>& best_polyline() const { return best_; }
+  /// Initial population of the last plan(), N x K waypoints in cell coordinates (x0, y0, x1, y1, ...), clamped,
+  /// in storage order (before sort_waypoints).
+  const std::vector<double>& initial_population() const { return init_pop_; }
   /// Fitness of a full polyline (start, waypoints..., goal) on `grid`: length + penalties, cells.
   double fitness_of(const Grid& grid, const std::vector<Point2>& polyline) const;
 
@@ -118,10 +150,15 @@ class HhoPlanner {
   // Population (N x 2K), fitness, rabbit, mean and the dive candidates; reserved once per size.
   std::vector<double> pop_, prev_, fit_, rabbit_, mean_, y_, z_, lb_, ub_;
   double off_x_ = 0, off_y_ = 0;  // frame offset: cell coordinate = search coordinate + offset
+  double nx_ = 0, ny_ = 0;        // unit normal of start -> goal (HhoEncoding::Offsets)
   std::vector<double> history_;
   std::vector<Point2> best_;
   std::vector<Point2> decoded_;  // one decoded polyline (start, waypoints, goal)
   std::vector<double> keys_;
+  std::vector<double> init_pop_;   // copy of the initial population (cell coordinates), once per query
+  std::vector<double> feasible_;   // best collision-free hawk seen (keep_feasible)
+  double feasible_fit_ = 0.0;
+  bool last_feasible_ = false;     // whether the last fitness() call was collision-free
 };
 
 }  // namespace gridnav

@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_cell, check_grid, check_int, check_real
+from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
 
 
 class HHO:
@@ -25,6 +25,13 @@ class HHO:
         seed: seed of the planner's own xoshiro256** generator; the same seed gives the same path.
         segment_penalty: fitness per colliding segment (cells).
         cell_penalty: fitness per blocked cell swept (cells).
+        length_penalty: fitness per cell of segment length inside blocked cells (a continuous penalty).
+        encoding: ``"points"`` (a hawk is K free (x, y) waypoints, dimension 2K) or ``"offsets"`` (a hawk is K
+            signed offsets perpendicular to start -> goal at the stations i/(K+1), dimension K; see docs/hho.md).
+        init: initial population, ``"uniform"`` (in the map bounds, HHO's default) or ``"line"`` (waypoint i at
+            start + i/(K+1) (goal - start) plus uniform noise in +-``init_spread`` cells per coordinate).
+        init_spread: noise half-width of ``init="line"``, cells.
+        keep_feasible: if the best hawk collides, return the shortest collision-free polyline evaluated instead.
         energy_scale: the 2 in E = 2 E0 (1 - t/T) (our reading of the paper's beta1 = 2).
         jump_scale: the 2 in J = 2 (1 - r5) (our reading of the paper's beta2 = 2).
         levy_beta: exponent of the Levy flight (1.5 in HHO).
@@ -41,7 +48,9 @@ class HHO:
     def __init__(self, hawks: int = 50, iterations: int = 200, waypoints: int = 6, seed: int = 0,
                  segment_penalty: float = 100.0, cell_penalty: float = 10.0, energy_scale: float = 2.0,
                  jump_scale: float = 2.0, levy_beta: float = 1.5, levy_scale: float = 0.01,
-                 centered_frame: bool = True, sort_waypoints: bool = True, unknown_is_free: bool = False):
+                 centered_frame: bool = True, sort_waypoints: bool = True, unknown_is_free: bool = False,
+                 length_penalty: float = 0.0, encoding: str = "points", init: str = "uniform", init_spread: float = 3.0,
+                 keep_feasible: bool = False):
         p = _core.HhoParams()
         p.hawks = check_int(hawks, "hawks", minimum=2, maximum=100000)
         p.iterations = check_int(iterations, "iterations", minimum=1, maximum=10_000_000)
@@ -49,6 +58,13 @@ class HHO:
         p.seed = check_int(seed, "seed", minimum=0, maximum=2**64 - 1)
         p.segment_penalty = check_real(segment_penalty, "segment_penalty", minimum=0.0)
         p.cell_penalty = check_real(cell_penalty, "cell_penalty", minimum=0.0)
+        p.length_penalty = check_real(length_penalty, "length_penalty", minimum=0.0)
+        encoding = check_choice(encoding, "encoding", ("points", "offsets"))
+        p.encoding = _core.HhoEncoding.OFFSETS if encoding == "offsets" else _core.HhoEncoding.POINTS
+        init = check_choice(init, "init", ("uniform", "line"))
+        p.init = _core.HhoInit.LINE if init == "line" else _core.HhoInit.UNIFORM
+        p.init_spread = check_real(init_spread, "init_spread", minimum=0.0)
+        p.keep_feasible = check_bool(keep_feasible, "keep_feasible")
         p.energy_scale = check_real(energy_scale, "energy_scale", minimum=0.0)
         p.jump_scale = check_real(jump_scale, "jump_scale", minimum=0.0)
         p.levy_beta = check_real(levy_beta, "levy_beta", minimum=0.0, strict=True, maximum=2.0)
@@ -66,6 +82,11 @@ class HHO:
     def history(self) -> np.ndarray:
         """Best (rabbit) fitness after each iteration of the last ``plan()``, cells (non-increasing)."""
         return self._planner.history
+
+    @property
+    def initial_population(self) -> np.ndarray:
+        """Initial population of the last ``plan()``, (hawks, K, 2) waypoints in cell coordinates (clamped)."""
+        return self._planner.initial_population
 
     @property
     def best_polyline(self) -> np.ndarray:
@@ -90,7 +111,10 @@ class HHO:
     def __repr__(self) -> str:
         p = self.params
         return (f"HHO(hawks={p.hawks}, iterations={p.iterations}, waypoints={p.waypoints}, seed={p.seed}, "
-                f"segment_penalty={p.segment_penalty}, cell_penalty={p.cell_penalty})")
+                f"segment_penalty={p.segment_penalty}, cell_penalty={p.cell_penalty}, "
+                f"length_penalty={p.length_penalty}, "
+                f"encoding={'offsets' if p.encoding == _core.HhoEncoding.OFFSETS else 'points'!r}, init={'line' if p.init == _core.HhoInit.LINE else 'uniform'!r}, "
+                f"init_spread={p.init_spread}, keep_feasible={p.keep_feasible})")
 
 
 def levy_sigma(beta: float = 1.5) -> float:
