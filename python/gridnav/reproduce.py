@@ -227,8 +227,11 @@ def registry() -> List[Experiment]:
 # Planners used by the experiments
 # ---------------------------------------------------------------------------------------------------
 
-HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 6}
-"""The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use)."""
+HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "offsets", "init": "line",
+                              "init_spread": 3.0, "length_penalty": 20.0}
+"""The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use); the encoding
+(K = 10 offsets from the start-goal line, initialised within +-3 cells of it, plus a penalty of 20 per cell of
+segment inside obstacles) was chosen by the tuning sweep of docs/hho.md on maps disjoint from the report's."""
 
 START_CELL, GOAL_CELL = (1, 19), (19, 1)
 
@@ -283,7 +286,8 @@ def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
             "path": (np.asarray(r.trajectory)[:, :2] / resolution - 0.5).tolist()}
 
 
-METHOD_LABELS = {"hho": "HHO (ours, K = 6 waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
+METHOD_LABELS = {"hho": f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)",
+                 "improved-astar": IMPROVED_ASTAR_LABEL,
                  "optimized-dwa": "Optimised DWA", "dwa": "DWA"}
 
 

@@ -217,3 +217,161 @@ TEST(HhoPlanner, BlockedGoalRegionGivesNoPath) {
   EXPECT_FALSE(all_segments_free(g, p.best_polyline()));
   EXPECT_GT(p.fitness_of(g, p.best_polyline()), 100.0);
 }
+
+// ---- encoding / fitness options (docs/hho.md, "Tuning") --------------------------------------------
+namespace {
+Grid square_map() {  // 16 x 16, blocked cells x, y in 4..6, i.e. the square [3.5, 6.5]^2
+  Grid g(16, 16);
+  for (int y = 4; y <= 6; ++y)
+    for (int x = 4; x <= 6; ++x) g.set(x, y, 1);
+  return g;
+}
+}  // namespace
+
+TEST(HhoSegment, BlockedLength) {
+  Grid g = square_map();
+  SegmentCollision c = segment_collision(g, {0.0, 5.0}, {9.0, 5.0});
+  EXPECT_EQ(c.cells, 3);
+  EXPECT_NEAR(c.length, 3.0, 1e-12);
+  c = segment_collision(g, {9.0, 5.2}, {0.0, 5.2});  // reversed direction, off-centre
+  EXPECT_EQ(c.cells, 3);
+  EXPECT_NEAR(c.length, 3.0, 1e-12);
+  c = segment_collision(g, {3.0, 3.0}, {7.0, 7.0});  // through three cell corners
+  EXPECT_NEAR(c.length, 3.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(c.cells, segment_blocked_cells(g, {3.0, 3.0}, {7.0, 7.0}));
+  c = segment_collision(g, {5.0, 5.0}, {5.0, 5.0});  // a point inside the wall
+  EXPECT_EQ(c.cells, 1);
+  EXPECT_NEAR(c.length, 0.0, 1e-15);
+  c = segment_collision(g, {0.0, 0.0}, {9.0, 0.0});
+  EXPECT_EQ(c.cells, 0);
+  EXPECT_EQ(c.length, 0.0);
+  c = segment_collision(g, {5.0, 0.0}, {5.0, 5.0});  // ends inside: from y = 3.5 to 5
+  EXPECT_NEAR(c.length, 1.5, 1e-12);
+}
+
+TEST(HhoFitness, ContinuousPenaltyDecreasesOutOfWall) {
+  // The 45-degree segment (0, b) -> (10, 10 + b) crosses the square [3.5, 6.5]^2 on a chord of length
+  // sqrt(2) (3 - b): moving it out of the wall lowers the length penalty at every step, down to 0.
+  Grid g = square_map();
+  HhoParams prm = small();
+  prm.segment_penalty = 0.0;
+  prm.cell_penalty = 0.0;
+  prm.length_penalty = 10.0;
+  HhoPlanner p(prm);
+  double prev = 1e300;
+  for (double b = 0.0; b < 3.0; b += 0.5) {
+    const std::vector<Point2> w = {{0.0, b}, {10.0, 10.0 + b}};
+    const double pen = p.fitness_of(g, w) - std::hypot(10.0, 10.0);
+    EXPECT_NEAR(pen, 10.0 * std::sqrt(2.0) * (3.0 - b), 1e-9) << "b = " << b;
+    EXPECT_LT(pen, prev);
+    prev = pen;
+  }
+  EXPECT_NEAR(p.fitness_of(g, {{0.0, 3.2}, {10.0, 13.2}}), std::hypot(10.0, 10.0), 1e-9);
+  // The per-cell penalty is piecewise constant: the same for b = 0.2 and b = 0.3 (no gradient there).
+  HhoParams c = small();
+  c.segment_penalty = 0.0;
+  HhoPlanner q(c);
+  EXPECT_NEAR(q.fitness_of(g, {{0.0, 0.2}, {10.0, 10.2}}) - q.fitness_of(g, {{0.0, 0.3}, {10.0, 10.3}}), 0.0, 1e-9);
+  EXPECT_GT(q.fitness_of(g, {{0.0, 0.2}, {10.0, 10.2}}), std::hypot(10.0, 10.0) + 10.0);
+}
+
+TEST(HhoInitTest, LineBandPointsAndOffsets) {
+  Grid g(20, 20);
+  const Cell2 s{1, 19}, t{19, 1};
+  for (HhoEncoding enc : {HhoEncoding::Points, HhoEncoding::Offsets}) {
+    HhoParams prm = small(3);
+    prm.waypoints = 8;
+    prm.iterations = 2;
+    prm.encoding = enc;
+    prm.init = HhoInit::Line;
+    prm.init_spread = 2.0;
+    HhoPlanner p(prm);
+    p.plan(g, s, t);
+    const auto& v = p.initial_population();
+    ASSERT_EQ(v.size(), static_cast<std::size_t>(prm.hawks * prm.waypoints * 2));
+    double max_dev = 0.0;
+    for (int i = 0; i < prm.hawks; ++i)
+      for (int w = 0; w < prm.waypoints; ++w) {
+        const double f = (w + 1.0) / (prm.waypoints + 1.0);
+        const double ex = s.x + f * (t.x - s.x), ey = s.y + f * (t.y - s.y);
+        const double px = v[(i * prm.waypoints + w) * 2], py = v[(i * prm.waypoints + w) * 2 + 1];
+        if (enc == HhoEncoding::Points) {
+          EXPECT_LE(std::fabs(px - ex), 2.0 + 1e-12);
+          EXPECT_LE(std::fabs(py - ey), 2.0 + 1e-12);
+        } else {
+          // On the normal through the station (x + y constant on this diagonal), within 2 cells of it.
+          EXPECT_NEAR((px - ex) - (py - ey), 0.0, 1e-9) << "not on the normal";
+          EXPECT_LE(std::hypot(px - ex, py - ey), 2.0 + 1e-12);
+        }
+        max_dev = std::fmax(max_dev, std::hypot(px - ex, py - ey));
+      }
+    EXPECT_GT(max_dev, 1.0);  // the noise is really there
+  }
+  // Uniform initialisation is not confined to the band.
+  HhoParams u = small(3);
+  u.waypoints = 8;
+  u.iterations = 2;
+  HhoPlanner pu(u);
+  pu.plan(g, s, t);
+  double far = 0.0;
+  const auto& v = pu.initial_population();
+  for (std::size_t j = 0; j + 1 < v.size(); j += 2) {
+    const int w = static_cast<int>((j / 2) % 8);
+    const double f = (w + 1.0) / 9.0;
+    far = std::fmax(far, std::hypot(v[j] - (s.x + f * (t.x - s.x)), v[j + 1] - (s.y + f * (t.y - s.y))));
+  }
+  EXPECT_GT(far, 8.0);
+}
+
+TEST(HhoPlanner, OffsetsOpenMapAndReproducible) {
+  Grid g(20, 20);
+  HhoParams prm = small(7);
+  prm.encoding = HhoEncoding::Offsets;
+  prm.init = HhoInit::Line;
+  prm.length_penalty = 20.0;
+  prm.waypoints = 10;
+  HhoPlanner a(prm), b(prm);
+  PlanResult ra = a.plan(g, {1, 19}, {19, 1}), rb = b.plan(g, {1, 19}, {19, 1});
+  ASSERT_TRUE(ra.found()) << ra.message;
+  ASSERT_EQ(ra.waypoints.size(), 12u);
+  EXPECT_LT(ra.metrics.length, std::hypot(18.0, 18.0) * 1.02);
+  EXPECT_EQ(a.history(), b.history());
+  for (std::size_t i = 0; i < ra.waypoints.size(); ++i) {
+    EXPECT_EQ(ra.waypoints[i].x, rb.waypoints[i].x);
+    EXPECT_EQ(ra.waypoints[i].y, rb.waypoints[i].y);
+  }
+  HhoParams other = prm;
+  other.seed = 8;
+  HhoPlanner c(other);
+  c.plan(g, {1, 19}, {19, 1});
+  EXPECT_NE(a.history(), c.history());
+}
+
+TEST(HhoPlanner, KeepFeasiblePostCheck) {
+  // With no penalties the rabbit is the shortest polyline, straight through the wall: NoPath. The post-check
+  // returns the shortest collision-free polyline evaluated instead.
+  Grid g(20, 20);
+  for (int y = 7; y <= 12; ++y)
+    for (int x = 7; x <= 12; ++x) g.set(x, y, 1);
+  HhoParams prm = small(1);
+  prm.segment_penalty = 0.0;
+  prm.cell_penalty = 0.0;
+  HhoPlanner plain(prm);
+  EXPECT_EQ(plain.plan(g, {1, 1}, {18, 18}).status, Status::NoPath);
+  prm.keep_feasible = true;
+  HhoPlanner keep(prm);
+  PlanResult r = keep.plan(g, {1, 1}, {18, 18});
+  ASSERT_TRUE(r.found()) << r.message;
+  EXPECT_TRUE(all_segments_free(g, r.waypoints));
+  EXPECT_GT(r.metrics.length, std::hypot(17.0, 17.0));
+}
+
+TEST(HhoPlanner, NewParamsValidated) {
+  for (auto f : {+[](HhoParams& x) { x.length_penalty = -1.0; }, +[](HhoParams& x) { x.init_spread = NAN; },
+                 +[](HhoParams& x) { x.init = static_cast<HhoInit>(7); },
+                 +[](HhoParams& x) { x.encoding = static_cast<HhoEncoding>(9); }}) {
+    HhoParams b = small();
+    f(b);
+    EXPECT_EQ(b.validate(), Status::InvalidArgument);
+  }
+}

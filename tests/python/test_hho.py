@@ -111,7 +111,9 @@ def test_bad_endpoints_give_status():
     ({"hawks": 1}, ValueError), ({"iterations": 0}, ValueError), ({"waypoints": 0}, ValueError),
     ({"seed": -1}, ValueError), ({"hawks": 2.5}, TypeError), ({"segment_penalty": float("nan")}, ValueError),
     ({"levy_beta": 0.0}, ValueError), ({"levy_beta": 3.0}, ValueError), ({"cell_penalty": -1}, ValueError),
-    ({"sort_waypoints": 1}, TypeError),
+    ({"sort_waypoints": 1}, TypeError), ({"length_penalty": -0.5}, ValueError),
+    ({"length_penalty": float("inf")}, ValueError), ({"encoding": "polar"}, ValueError),
+    ({"init": "astar"}, ValueError), ({"init_spread": -1.0}, ValueError), ({"keep_feasible": "yes"}, TypeError),
 ])
 def test_bad_params(kw, exc):
     with pytest.raises(exc, match=next(iter(kw))):
@@ -124,3 +126,93 @@ def test_bad_plan_args():
         h.plan(np.zeros((3, 3)), (0, 0), (1, 1))
     with pytest.raises(TypeError, match="start"):
         h.plan(walls_grid(), (0.5, 0), (1, 1))
+
+
+# ---- encoding / fitness options (docs/hho.md, "Tuning") ------------------------------------------------
+
+
+def dense_blocked_length(grid, p0, p1, n=200001):
+    """Independent estimate of the length of p0 -> p1 inside blocked cells by dense sampling."""
+    occ = grid.occupied
+    t = (np.arange(n) + 0.5) / n
+    x = p0[0] + (p1[0] - p0[0]) * t
+    y = p0[1] + (p1[1] - p0[1]) * t
+    cx, cy = np.floor(x + 0.5).astype(int), np.floor(y + 0.5).astype(int)
+    h, w = occ.shape
+    inside = (cx < 0) | (cy < 0) | (cx >= w) | (cy >= h)
+    ok = ~inside
+    inside[ok] = occ[cy[ok], cx[ok]]
+    return inside.mean() * math.hypot(p1[0] - p0[0], p1[1] - p0[1])
+
+
+def test_blocked_length_matches_dense_sampling():
+    g = walls_grid()
+    rng = np.random.default_rng(4)
+    for _ in range(40):
+        p0, p1 = rng.uniform(0, 19, 2), rng.uniform(0, 19, 2)
+        got = _core.segment_blocked_length(g, *p0, *p1)
+        assert got == pytest.approx(dense_blocked_length(g, p0, p1), abs=2e-4)
+        assert (got > 0) <= (_core.segment_blocked_cells(g, *p0, *p1) > 0)
+
+
+def test_length_penalty_gradient_out_of_wall():
+    # The wall x = 6, y = 2..16: sliding the crossing point of a horizontal polyline toward the wall's end
+    # lowers the continuous penalty; the per-cell penalty only counts cells.
+    g = walls_grid()
+    h = gridnav.HHO(segment_penalty=0.0, cell_penalty=0.0, length_penalty=10.0)
+    pens = []
+    for b in (10.0, 14.0, 15.5, 16.2):
+        poly = np.array([[3.0, 18.0], [6.0, b], [9.0, 18.0]])
+        length = np.sum(np.hypot(*np.diff(poly, axis=0).T))
+        pens.append(h.fitness(g, poly) - length)
+    assert all(a > b for a, b in zip(pens, pens[1:])), pens
+    assert pens[-1] > 0
+
+
+def test_line_initialisation_band():
+    g = gridnav.Grid(np.zeros((20, 20), dtype=bool))
+    s, t = np.array([1.0, 19.0]), np.array([19.0, 1.0])
+    k = 7
+    st = s + np.outer(np.arange(1, k + 1) / (k + 1), t - s)  # stations, (K, 2)
+    for enc in ("points", "offsets"):
+        h = gridnav.HHO(hawks=30, iterations=1, waypoints=k, encoding=enc, init="line", init_spread=2.5, seed=2)
+        h.plan(g, tuple(s.astype(int)), tuple(t.astype(int)))
+        pop = h.initial_population
+        assert pop.shape == (30, k, 2)
+        dev = pop - st[None]
+        if enc == "points":
+            assert np.abs(dev).max() <= 2.5 + 1e-12
+        else:
+            assert np.hypot(dev[..., 0], dev[..., 1]).max() <= 2.5 + 1e-12
+            np.testing.assert_allclose(dev[..., 0], dev[..., 1], atol=1e-9)  # on the normal of this diagonal
+        assert np.hypot(dev[..., 0], dev[..., 1]).max() > 1.5
+    u = gridnav.HHO(hawks=30, iterations=1, waypoints=k, seed=2)
+    u.plan(g, (1, 19), (19, 1))
+    assert np.hypot(*(u.initial_population - st[None]).transpose(2, 0, 1)).max() > 8
+
+
+def test_tuned_options_reproducible_and_collision_free():
+    from gridnav.reproduce import GOAL_CELL, HHO_PARAMS, START_CELL, density_map
+
+    g, _, _ = density_map(0.1, 1003)  # a tuning map, not one of the report's (index 0..99)
+    a = gridnav.HHO(seed=5, **HHO_PARAMS).plan(g, START_CELL, GOAL_CELL)
+    b = gridnav.HHO(seed=5, **HHO_PARAMS).plan(g, START_CELL, GOAL_CELL)
+    assert a.status == b.status and np.array_equal(a.path, b.path) and a.expansions == b.expansions
+    assert a.found, a.message  # seeded: this map and seed are solved
+    assert dense_check(g, a.path)
+    assert a.path.shape == (HHO_PARAMS["waypoints"] + 2, 2)
+
+
+def test_keep_feasible_post_check():
+    occ = np.zeros((20, 20), dtype=bool)
+    occ[7:13, 7:13] = True
+    g = gridnav.Grid(occ)
+    kw = dict(hawks=30, iterations=100, waypoints=4, seed=1, segment_penalty=0.0, cell_penalty=0.0)
+    assert not gridnav.HHO(**kw).plan(g, (1, 1), (18, 18)).found
+    r = gridnav.HHO(keep_feasible=True, **kw).plan(g, (1, 1), (18, 18))
+    assert r.found and dense_check(g, r.path) and r.length > math.hypot(17, 17)
+
+
+def test_repr_mentions_new_options():
+    text = repr(gridnav.HHO(encoding="offsets", init="line"))
+    assert "encoding='offsets'" in text and "init='line'" in text
