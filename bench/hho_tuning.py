@@ -15,6 +15,7 @@ import multiprocessing as mp
 import statistics
 from typing import Any, Dict, List, Tuple
 
+_OL3: Dict[str, Any] = {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0}
 CONFIGS: Dict[str, Dict[str, Any]] = {
     "points K6 (old default)": {"waypoints": 6},
     "points K10": {"waypoints": 10},
@@ -35,11 +36,11 @@ CONFIGS: Dict[str, Dict[str, Any]] = {
     "offsets K10 line s5 +len20": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 5.0,
                                    "length_penalty": 20.0},
     "offsets K10 line s3": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0},
-    "offsets K10 line s3 +len5": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0, "length_penalty": 5.0},
-    "offsets K10 line s3 +len50": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0, "length_penalty": 50.0},
-    "offsets K10 line s3 len20 only": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0, "length_penalty": 20.0, "segment_penalty": 0.0,
-                                       "cell_penalty": 0.0, "keep_feasible": True},
-    "offsets K10 line s3 +len20 seg10": {"encoding": "offsets", "waypoints": 10, "init": "line", "init_spread": 3.0, "length_penalty": 20.0, "segment_penalty": 10.0},
+    "offsets K10 line s3 +len5": {**_OL3, "length_penalty": 5.0},
+    "offsets K10 line s3 +len50": {**_OL3, "length_penalty": 50.0},
+    "offsets K10 line s3 len20 only": {**_OL3, "length_penalty": 20.0, "segment_penalty": 0.0, "cell_penalty": 0.0,
+                                       "keep_feasible": True},
+    "offsets K10 line s3 +len20 seg10": {**_OL3, "length_penalty": 20.0, "segment_penalty": 10.0},
     "offsets K14 line s3 +len20": {"encoding": "offsets", "waypoints": 14, "init": "line", "init_spread": 3.0,
                                    "length_penalty": 20.0},
     "offsets K24 +len20": {"encoding": "offsets", "waypoints": 24, "length_penalty": 20.0},

@@ -113,7 +113,8 @@ class HHO:
         return (f"HHO(hawks={p.hawks}, iterations={p.iterations}, waypoints={p.waypoints}, seed={p.seed}, "
                 f"segment_penalty={p.segment_penalty}, cell_penalty={p.cell_penalty}, "
                 f"length_penalty={p.length_penalty}, "
-                f"encoding={'offsets' if p.encoding == _core.HhoEncoding.OFFSETS else 'points'!r}, init={'line' if p.init == _core.HhoInit.LINE else 'uniform'!r}, "
+                f"encoding={'offsets' if p.encoding == _core.HhoEncoding.OFFSETS else 'points'!r}, "
+                f"init={'line' if p.init == _core.HhoInit.LINE else 'uniform'!r}, "
                 f"init_spread={p.init_spread}, keep_feasible={p.keep_feasible})")
 
 

@@ -286,8 +286,7 @@ def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
             "path": (np.asarray(r.trajectory)[:, :2] / resolution - 0.5).tolist()}
 
 
-METHOD_LABELS = {"hho": f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)",
-                 "improved-astar": IMPROVED_ASTAR_LABEL,
+METHOD_LABELS = {"hho": f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
                  "optimized-dwa": "Optimised DWA", "dwa": "DWA"}
 
 
@@ -482,7 +481,7 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
         f"(paper: 100 / 95 / 85 %). The paper's trend (success falls with density) "
         f"{'holds' if succ[0] >= succ[1] >= succ[2] else 'does not hold'}, but the levels are far lower than the paper's "
         f"at 30 % and 50 %: on i.i.d. random maps that still connect the corners, the free space is a narrow, winding "
-        f"corridor that a {HHO_PARAMS['waypoints']}-segment polyline rarely threads (maps with a path are rare there: "
+        f"corridor that a {HHO_PARAMS['waypoints'] + 1}-segment polyline rarely threads (maps with a path are rare: "
         f"{100 * acc[0.3]:.0f} % of 30 % maps and {100 * acc[0.5]:.2f} % of 50 % maps have one). "
         f"Where HHO succeeds its paths average {_fmt(hho[10]['length_m'])} / {_fmt(hho[30]['length_m'])} / "
         f"{_fmt(hho[50]['length_m'])} m (paper: 31.2 / 35.6 / 40.3 m) with {_fmt(hho[10]['turns'])} / "
