@@ -97,8 +97,10 @@ struct HhoParams {
   bool centered_frame = true;      ///< search in coordinates relative to the map centre (bounds +-(W-1)/2), so
                                    ///< eq. (1)'s LB + r4 (UB - LB) term and J * X_rabbit act as on the paper's
                                    ///< zero-centred benchmarks; false = raw cell coordinates [0, W-1]
+                                   ///< (Points encoding only; Offsets are centred on the start-goal line)
   bool sort_waypoints = true;      ///< decode a hawk by ordering its waypoints along start -> goal (their projection
                                    ///< on that axis), so the order is not a search dimension; false = as stored
+                                   ///< (Points encoding only; Offsets are ordered by construction)
   std::uint64_t seed = 0;          ///< PRNG seed; the same seed gives the same result
   bool unknown_is_free = false;    ///< plan through unknown cells
 
