@@ -227,8 +227,11 @@ def registry() -> List[Experiment]:
 # Planners used by the experiments
 # ---------------------------------------------------------------------------------------------------
 
-HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 6}
-"""The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use)."""
+HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "offsets", "init": "line",
+                              "init_spread": 3.0, "length_penalty": 20.0}
+"""The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use); the encoding
+(K = 10 offsets from the start-goal line, initialised within +-3 cells of it, plus a penalty of 20 per cell of
+segment inside obstacles) was chosen by the tuning sweep of docs/hho.md on maps disjoint from the report's."""
 
 START_CELL, GOAL_CELL = (1, 19), (19, 1)
 
@@ -283,7 +286,7 @@ def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
             "path": (np.asarray(r.trajectory)[:, :2] / resolution - 0.5).tolist()}
 
 
-METHOD_LABELS = {"hho": "HHO (ours, K = 6 waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
+METHOD_LABELS = {"hho": f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
                  "optimized-dwa": "Optimised DWA", "dwa": "DWA"}
 
 
@@ -478,7 +481,7 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
         f"(paper: 100 / 95 / 85 %). The paper's trend (success falls with density) "
         f"{'holds' if succ[0] >= succ[1] >= succ[2] else 'does not hold'}, but the levels are far lower than the paper's "
         f"at 30 % and 50 %: on i.i.d. random maps that still connect the corners, the free space is a narrow, winding "
-        f"corridor that a {HHO_PARAMS['waypoints']}-segment polyline rarely threads (maps with a path are rare there: "
+        f"corridor that a {HHO_PARAMS['waypoints'] + 1}-segment polyline rarely threads (maps with a path are rare: "
         f"{100 * acc[0.3]:.0f} % of 30 % maps and {100 * acc[0.5]:.2f} % of 50 % maps have one). "
         f"Where HHO succeeds its paths average {_fmt(hho[10]['length_m'])} / {_fmt(hho[30]['length_m'])} / "
         f"{_fmt(hho[50]['length_m'])} m (paper: 31.2 / 35.6 / 40.3 m) with {_fmt(hho[10]['turns'])} / "
