@@ -3,14 +3,35 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "gridnav/search.hpp"
+
+#ifndef GRIDNAV_HEAP_ARITY
+#define GRIDNAV_HEAP_ARITY 4
+#endif
 
 namespace gridnav {
 namespace {
 
 constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr std::uint32_t kMoveBits = (1u << 24) - 1u;  // NodeState::info: legal-move mask
+constexpr int kParentShift = 24;                      // NodeState::info: parent move index above the mask
+constexpr std::uint32_t kNoParent = 31u << kParentShift;
+
+inline int lowest_bit(std::uint32_t v) {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctz(v);
+#else
+  int i = 0;
+  while (!(v & 1u)) {
+    v >>= 1;
+    ++i;
+  }
+  return i;
+#endif
+}
 
 // Liang-Barsky: does the segment p0->p1 meet the axis-aligned box [x0,x1]x[y0,y1]?
 bool segment_meets_box(double px0, double py0, double px1, double py1, double bx0, double by0, double bx1,
@@ -197,20 +218,50 @@ void AStarPlanner::prepare(const Grid& grid) {
   }
   if (!same_shape) {
     // Node state survives revisions of the same shape (stamps keep it valid); reallocate on shape change.
-    nodes_.assign(n, NodeState{0.0, 0u, 0u, {0, 0, 0}});
+    nodes_.assign(n, NodeState{0.0, 0u, 0u});
     search_ = 0;
   }
   move_off_.clear();
   move_cost_.clear();
+  move_dx_.clear();
+  move_dy_.clear();
   swept_begin_.clear();
   swept_off_.clear();
   for (const Move& m : nbh_.moves()) {
-    move_off_.push_back(static_cast<std::int64_t>(m.dy) * pw + m.dx);
+    move_off_.push_back(static_cast<std::int32_t>(m.dy * pw + m.dx));
     move_cost_.push_back(m.cost);
+    move_dx_.push_back(m.dx);
+    move_dy_.push_back(m.dy);
     swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
-    for (const Cell2& c : m.swept) swept_off_.push_back(static_cast<std::int64_t>(c.y) * pw + c.x);
+    for (const Cell2& c : m.swept) swept_off_.push_back(static_cast<std::int32_t>(c.y * pw + c.x));
   }
   swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
+  // Legal-move mask of every cell, once per grid revision: bit m is set when every cell move m sweeps
+  // (target included) is free. The search then never looks at the blocked map (and the corner-cutting
+  // rule costs nothing per expansion). Row by row, so the inner loops vectorise.
+  mask_row_.assign(static_cast<std::size_t>(pw), 0u);
+  const std::uint8_t* bl = blocked_.data();
+  const int nm = static_cast<int>(move_off_.size());
+  for (int y = 0; y < ph; ++y) {
+    const std::size_t base = static_cast<std::size_t>(y) * pw;
+    NodeState* nrow = nodes_.data() + base;
+    if (y < pad || y >= ph - pad) {
+      for (int x = 0; x < pw; ++x) nrow[x].info = 0u;
+      continue;
+    }
+    // mrow[x] collects the moves that sweep a blocked cell; legal = the others.
+    std::uint32_t* mrow = mask_row_.data();
+    for (int x = 0; x < pw; ++x) mrow[x] = 0u;
+    for (int m = 0; m < nm; ++m) {
+      const std::uint32_t bit = 1u << m;
+      for (std::uint32_t k = swept_begin_[m]; k < swept_begin_[m + 1]; ++k) {
+        const std::uint8_t* sw = bl + static_cast<std::ptrdiff_t>(base) + swept_off_[k];
+        for (int x = pad; x < pw - pad; ++x) mrow[x] |= sw[x] ? bit : 0u;
+      }
+    }
+    const std::uint32_t all = (1u << nm) - 1u;  // nm <= 24
+    for (int x = 0; x < pw; ++x) nrow[x].info = bl[base + x] ? 0u : (~mrow[x] & all);
+  }
   cached_revision_ = grid.revision();
   cached_unknown_free_ = unk_free;
 }
@@ -325,6 +376,64 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
   finish();
 }
 
+// Open list: a d-ary min-heap on (f, then larger g), sifting a hole instead of swapping entries.
+// f and g are non-negative doubles, so their bit patterns order like their values: the pair
+// (bits(f), ~bits(g)) compared as one 128-bit integer is exactly "smaller f, or equal f and larger g",
+// without a data-dependent branch (the compiler picks the smaller child with conditional moves).
+namespace {
+constexpr std::size_t kArity = GRIDNAV_HEAP_ARITY;
+#if defined(__SIZEOF_INT128__)
+inline unsigned __int128 heap_key(const AStarPlanner::HeapEntry& e) {
+  std::uint64_t fb, gb;
+  std::memcpy(&fb, &e.f, sizeof fb);
+  std::memcpy(&gb, &e.g, sizeof gb);
+  return (static_cast<unsigned __int128>(fb) << 64) | static_cast<std::uint64_t>(~gb);
+}
+inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) {
+  return heap_key(a) < heap_key(b);
+}
+#else
+inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) {
+  return a.f < b.f || (a.f == b.f && a.g > b.g);
+}
+#endif
+}  // namespace
+
+inline void AStarPlanner::heap_push(const HeapEntry& e) {
+  heap_.push_back(e);
+  HeapEntry* h = heap_.data();
+  std::size_t i = heap_.size() - 1;
+  while (i > 0) {
+    const std::size_t p = (i - 1) / kArity;
+    if (!heap_before(e, h[p])) break;
+    h[i] = h[p];
+    i = p;
+  }
+  h[i] = e;
+}
+
+inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
+  HeapEntry* h = heap_.data();
+  const HeapEntry top = h[0];
+  const HeapEntry last = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t c0 = kArity * i + 1;
+    if (c0 >= n) break;
+    std::size_t c = c0;
+    const std::size_t ce = std::min(c0 + kArity, n);
+    for (std::size_t k = c0 + 1; k < ce; ++k) c = heap_before(h[k], h[c]) ? k : c;
+    if (!heap_before(h[c], last)) break;
+    h[i] = h[c];
+    i = c;
+  }
+  h[i] = last;
+  return top;
+}
+
 template <class H, class W, class P>
 void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w,
                        const P& pen) {
@@ -339,13 +448,11 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   const std::int64_t pw = pw_;
   auto pidx = [&](int x, int y) { return static_cast<std::uint32_t>((y + pad) * pw + (x + pad)); };
   const std::uint32_t s = pidx(start.x, start.y), gidx = pidx(goal.x, goal.y);
-  const std::uint8_t* blocked = blocked_.data();
   NodeState* nodes = nodes_.data();
-  const std::int64_t* moff = move_off_.data();
+  const std::int32_t* moff = move_off_.data();
   const double* mcost = move_cost_.data();
-  const std::uint32_t* sb = swept_begin_.data();
-  const std::int64_t* soff = swept_off_.data();
-  const int nm = static_cast<int>(move_off_.size());
+  const std::int32_t* mdx = move_dx_.data();
+  const std::int32_t* mdy = move_dy_.data();
   const std::uint64_t max_exp = params_.max_expansions;
   const double tlimit = params_.time_limit_s;
   const auto t0 = std::chrono::steady_clock::now();
@@ -353,15 +460,13 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   heap_.clear();
   nodes[s].g = 0.0;
   nodes[s].stamp = open_stamp;
-  nodes[s].parent = 0xff;
-  heap_.push_back({w(start.x, start.y) * h(start.x, start.y), 0.0, s});
+  nodes[s].info = (nodes[s].info & kMoveBits) | kNoParent;
+  heap_push({w(start.x, start.y) * h(start.x, start.y), 0.0, s, start.y});
   std::uint64_t expansions = 0;
   bool reached = false;
   // 2. Pop the best entry; skip stale duplicates (lazy deletion) and closed nodes.
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), HeapLess{});
-    const HeapEntry e = heap_.back();
-    heap_.pop_back();
+    const HeapEntry e = heap_pop();
     NodeState& cur = nodes[e.index];
     if (cur.stamp == closed_stamp || e.g > cur.g) continue;
     cur.stamp = closed_stamp;
@@ -380,30 +485,21 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       break;
     }
     ++expansions;
-    const int py = static_cast<int>(e.index / pw), px = static_cast<int>(e.index - py * pw);
-    const int cx = px - pad, cy = py - pad;
+    const int cy = e.y, cx = static_cast<int>(e.index - (cy + pad) * pw) - pad;
     const double g = cur.g;
-    // 4. Relax every legal move: all swept cells (target included) must be free.
-    for (int m = 0; m < nm; ++m) {
-      bool legal = true;
-      for (std::uint32_t k = sb[m]; k < sb[m + 1]; ++k) {
-        if (blocked[e.index + soff[k]]) {
-          legal = false;
-          break;
-        }
-      }
-      if (!legal) continue;
-      const std::uint32_t q = static_cast<std::uint32_t>(e.index + moff[m]);
+    // 4. Relax every legal move (the cell's mask: swept cells were checked in prepare()), in move order.
+    for (std::uint32_t mm = cur.info & kMoveBits; mm != 0; mm &= mm - 1) {
+      const int m = lowest_bit(mm);
+      const std::uint32_t q = e.index + static_cast<std::uint32_t>(moff[m]);
       NodeState& nq = nodes[q];
       if (nq.stamp == closed_stamp) continue;
       const double ng = g + mcost[m];
       if (nq.stamp == open_stamp && ng >= nq.g) continue;
       nq.g = ng;
       nq.stamp = open_stamp;
-      nq.parent = static_cast<std::uint8_t>(m);
-      const int qx = cx + nbh_.moves()[m].dx, qy = cy + nbh_.moves()[m].dy;
-      heap_.push_back({ng + w(qx, qy) * h(qx, qy) + pen(qx, qy), ng, q});
-      std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
+      nq.info = (nq.info & kMoveBits) | (static_cast<std::uint32_t>(m) << kParentShift);
+      const int qx = cx + mdx[m], qy = cy + mdy[m];
+      heap_push({ng + w(qx, qy) * h(qx, qy) + pen(qx, qy), ng, q, qy});
     }
   }
   out.expansions = expansions;
@@ -426,7 +522,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   while (q != s) {
     const int py = static_cast<int>(q / pw), px = static_cast<int>(q - py * pw);
     out.path.push_back({px - pad, py - pad});
-    q = static_cast<std::uint32_t>(q - moff[nodes[q].parent]);
+    q = q - static_cast<std::uint32_t>(moff[nodes[q].info >> kParentShift]);
   }
   out.path.push_back(start);
   std::reverse(out.path.begin(), out.path.end());

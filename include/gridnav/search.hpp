@@ -121,22 +121,26 @@ class AStarPlanner {
 
   /// One open-list entry (public for the implementation's heap).
   struct HeapEntry {
-    double f;
-    double g;
-    std::uint32_t index;
+    double f;             ///< g + w * h + penalty, the heap key
+    double g;             ///< g when pushed: ties on f go to larger g; a smaller node g marks the entry stale
+    std::uint32_t index;  ///< padded cell index
+    std::int32_t y;       ///< row of the cell (saves a division per expansion)
   };
   /// Per-cell search state (16 bytes).
   struct NodeState {
-    double g;
+    double g;             ///< cost from the start (cells), valid when stamp is this search's
     std::uint32_t stamp;  ///< 2*search (open) or 2*search+1 (closed)
-    std::uint8_t parent;  ///< move index that reached this node
-    std::uint8_t pad[3];
+    /// Bits 0..23: legal moves out of this cell (per grid revision, swept cells checked once in prepare());
+    /// bits 24..28: move index that reached this node (per search).
+    std::uint32_t info;
   };
 
  private:
   template <class H, class W, class P>
   void run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w, const P& pen);
   void prepare(const Grid& grid);
+  void heap_push(const HeapEntry& e);
+  HeapEntry heap_pop();
 
   SearchParams params_;
   Status params_status_ = Status::Success;
@@ -146,11 +150,13 @@ class AStarPlanner {
   std::uint64_t cached_revision_ = 0;
   bool cached_unknown_free_ = false;
   int pw_ = 0, ph_ = 0, pad_ = 0;
-  // Moves as padded-index offsets, swept offsets flattened.
-  std::vector<std::int64_t> move_off_;
+  // Moves as padded-index offsets (int32), costs and displacements; swept offsets flattened (used by prepare()).
+  std::vector<std::int32_t> move_off_;
   std::vector<double> move_cost_;
+  std::vector<std::int32_t> move_dx_, move_dy_;
   std::vector<std::uint32_t> swept_begin_;
-  std::vector<std::int64_t> swept_off_;
+  std::vector<std::int32_t> swept_off_;
+  std::vector<std::uint32_t> mask_row_;  // scratch row for the legal-move masks (prepare())
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;
   std::uint32_t search_ = 0;

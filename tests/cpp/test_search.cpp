@@ -201,3 +201,45 @@ TEST(AStar, DijkstraMatchesAStarCost) {
   EXPECT_NEAR(a.cost, z.cost, 1e-12);
   EXPECT_LE(a.expansions, z.expansions);
 }
+
+TEST(AStar, MoveMasksFollowGridRevisions) {
+  // The legal-move masks are built once per grid revision: blocking a corner after a first query must make
+  // the same planner refuse the diagonal next to it, and unblocking it must allow the diagonal again.
+  Grid g(2, 2);
+  AStarPlanner p;
+  PlanResult a = p.plan(g, {0, 0}, {1, 1});
+  ASSERT_TRUE(a.found());
+  EXPECT_NEAR(a.cost, std::sqrt(2.0), 1e-12);
+  g.set(1, 0, kOccupied);
+  PlanResult b = p.plan(g, {0, 0}, {1, 1});
+  ASSERT_TRUE(b.found());
+  EXPECT_DOUBLE_EQ(b.cost, 2.0);
+  EXPECT_EQ(b.path[1], (Cell2{0, 1}));
+  g.set(1, 0, kFree);
+  EXPECT_NEAR(p.plan(g, {0, 0}, {1, 1}).cost, std::sqrt(2.0), 1e-12);
+}
+
+TEST(AStar, ExpansionsPinnedOnRandomGrid) {
+  // A 40x40 grid with a fixed pseudo-random 20% obstacle pattern: pins cost and expansion count of the
+  // 8-neighbour search (a change of heap or tie-break shows up here).
+  Grid g(40, 40);
+  std::uint32_t s = 12345u;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      s = s * 1664525u + 1013904223u;
+      if ((s >> 8) % 100 < 20) g.set(x, y, kOccupied);
+    }
+  g.set(0, 0, kFree);
+  g.set(39, 39, kFree);
+  PlanResult r = AStarPlanner().plan(g, {0, 0}, {39, 39});
+  PlanResult d = AStarPlanner([] {
+                   SearchParams z;
+                   z.heuristic = HeuristicKind::Zero;
+                   return z;
+                 }())
+                     .plan(g, {0, 0}, {39, 39});
+  ASSERT_TRUE(r.found() && d.found());
+  EXPECT_NEAR(r.cost, d.cost, 1e-9);
+  EXPECT_NEAR(r.cost, 63.941125496954, 1e-9);
+  EXPECT_EQ(r.expansions, 369u);  // pinned with the std::push_heap/pop_heap loop it replaced (same count)
+}
