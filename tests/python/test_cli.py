@@ -30,3 +30,16 @@ def test_demo_writes_png(tmp_path):
     r = run("demo", "--out", str(tmp_path))
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "demo_movingai.png").stat().st_size > 1000
+
+
+def test_bench_movingai_repeat(maps_dir):
+    from gridnav.commands.bench import bench_movingai_file
+
+    once = bench_movingai_file(str(maps_dir / "movingai/dao/den312d.map.scen"), limit=10)
+    three = bench_movingai_file(str(maps_dir / "movingai/dao/den312d.map.scen"), limit=10, repeat=3)
+    # Repeating changes timings only: same instances, optimality and expansion counts.
+    assert three["repeat"] == 3 and once["repeat"] == 1
+    assert three["instances"] == once["instances"] == 10
+    assert three["expansions"] == once["expansions"] and three["mismatches"] == 0
+    r = run("bench", "movingai", str(maps_dir / "movingai/dao/arena.map.scen"), "--repeat", "0")
+    assert r.returncode == 2 and "--repeat" in r.stderr and "Traceback" not in r.stderr

@@ -19,8 +19,15 @@ PLANNERS = {
 }
 
 
-def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | None = None) -> Dict:
-    """Runs every scenario of one `.scen` file; returns counts, mismatches and timings."""
+def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | None = None,
+                        repeat: int = 1) -> Dict:
+    """Runs every scenario of one `.scen` file; returns counts, mismatches and timings.
+
+    With `repeat` > 1 every scenario is planned `repeat` times in a row and its time is the median of
+    its runs (optimality and expansions come from the first run; they do not change between runs).
+    """
+    if isinstance(repeat, bool) or not isinstance(repeat, int) or repeat < 1:
+        raise ValueError(f"repeat must be an integer >= 1, got {repeat!r}")
     scens = load_scenarios(scen_path)
     if limit is not None:
         scens = scens[:limit]
@@ -32,7 +39,10 @@ def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | Non
     wall0 = time.perf_counter()
     for i, s in enumerate(scens):
         r = p.plan(grid, s.start, s.goal)
-        times.append(r.time_s)
+        runs = [r.time_s]
+        for _ in range(repeat - 1):
+            runs.append(p.plan(grid, s.start, s.goal).time_s)
+        times.append(float(np.median(runs)))
         expansions += r.expansions
         ok = r.found and abs(r.cost - s.optimal_length) <= s.tolerance
         if not ok:
@@ -53,11 +63,15 @@ def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | Non
         "median_query_ms": float(np.median(times)) * 1e3 if times else 0.0,
         "expansions": expansions,
         "expansions_per_s": expansions / total if total > 0 else 0.0,
+        "repeat": repeat,
     }
 
 
 def _run(args) -> int:
-    rows = [bench_movingai_file(f, args.planner, args.limit) for f in args.files]
+    if args.repeat < 1:
+        print(f"gridnav bench: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
+        return 2
+    rows = [bench_movingai_file(f, args.planner, args.limit, args.repeat) for f in args.files]
     if args.json:
         json.dump(rows, sys.stdout, indent=2)
         print()
@@ -78,5 +92,7 @@ def register(sub) -> None:
     m.add_argument("files", nargs="+", metavar="FILE.map.scen")
     m.add_argument("--planner", choices=sorted(PLANNERS), default="astar")
     m.add_argument("--limit", type=int, default=None, help="only the first N scenarios of each file")
+    m.add_argument("--repeat", type=int, default=1,
+                   help="plan each scenario N times; its time is the median of the N runs (default 1)")
     m.add_argument("--json", action="store_true", help="machine-readable output")
     m.set_defaults(func=_run)
