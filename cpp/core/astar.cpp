@@ -383,7 +383,8 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
 namespace {
 constexpr std::size_t kArity = GRIDNAV_HEAP_ARITY;
 #if defined(__SIZEOF_INT128__)
-inline unsigned __int128 heap_key(const AStarPlanner::HeapEntry& e) {
+using HeapKey = unsigned __int128;
+inline HeapKey heap_key(const AStarPlanner::HeapEntry& e) {
   std::uint64_t fb, gb;
   std::memcpy(&fb, &e.f, sizeof fb);
   std::memcpy(&gb, &e.g, sizeof gb);
@@ -393,8 +394,14 @@ inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::He
   return heap_key(a) < heap_key(b);
 }
 #else
+// Without a 128-bit integer: the same order as a small struct.
+struct HeapKey {
+  double f, g;
+  bool operator<(const HeapKey& o) const { return f < o.f || (f == o.f && g > o.g); }
+};
+inline HeapKey heap_key(const AStarPlanner::HeapEntry& e) { return HeapKey{e.f, e.g}; }
 inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) {
-  return a.f < b.f || (a.f == b.f && a.g > b.g);
+  return heap_key(a) < heap_key(b);
 }
 #endif
 }  // namespace
@@ -419,14 +426,33 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
   heap_.pop_back();
   const std::size_t n = heap_.size();
   if (n == 0) return top;
+  const HeapKey klast = heap_key(last);
   std::size_t i = 0;
   for (;;) {
     const std::size_t c0 = kArity * i + 1;
     if (c0 >= n) break;
     std::size_t c = c0;
-    const std::size_t ce = std::min(c0 + kArity, n);
-    for (std::size_t k = c0 + 1; k < ce; ++k) c = heap_before(h[k], h[c]) ? k : c;
-    if (!heap_before(h[c], last)) break;
+    HeapKey kc = heap_key(h[c0]);
+    if (kArity == 4 && c0 + 3 < n) {
+      // All four children exist (the common case): a two-round tournament on precomputed keys.
+      const HeapKey k1 = heap_key(h[c0 + 1]), k2 = heap_key(h[c0 + 2]), k3 = heap_key(h[c0 + 3]);
+      const bool b01 = k1 < kc, b23 = k3 < k2;
+      const std::size_t a = b01 ? c0 + 1 : c0, bb = b23 ? c0 + 3 : c0 + 2;
+      const HeapKey ka = b01 ? k1 : kc, kb = b23 ? k3 : k2;
+      const bool ab = kb < ka;
+      c = ab ? bb : a;
+      kc = ab ? kb : ka;
+    } else {
+      const std::size_t ce = std::min(c0 + kArity, n);
+      for (std::size_t k = c0 + 1; k < ce; ++k) {
+        const HeapKey kk = heap_key(h[k]);
+        if (kk < kc) {
+          kc = kk;
+          c = k;
+        }
+      }
+    }
+    if (!(kc < klast)) break;
     h[i] = h[c];
     i = c;
   }
