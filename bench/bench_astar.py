@@ -101,6 +101,8 @@ def bench_map(name: str, per_map: int, repeat: int, pa) -> Dict:
     h, w = occ.shape
     weights = np.where(occ, np.inf, 1.0).astype(np.float32).ravel()
     planner = gridnav.AStar(neighborhood=8, corner_cutting=False, heuristic="octile")
+    # The same search with corner cutting: pyastar2d's connectivity (diagonals still cost sqrt(2)).
+    planner_cc = gridnav.AStar(neighborhood=8, corner_cutting=True, heuristic="octile")
     n = len(scens)
     # Warm-up outside the timings: gridnav's first query on a grid builds its per-revision move masks
     # (timed separately as prepare_ms); pyastar2d has no per-grid state.
@@ -108,18 +110,20 @@ def bench_map(name: str, per_map: int, repeat: int, pa) -> Dict:
         t0 = time.perf_counter()
         planner.plan(grid, scens[0].start, scens[0].start)
         prepare_ms = (time.perf_counter() - t0) * 1e3
+        planner_cc.plan(grid, scens[0].start, scens[0].start)
     else:
         prepare_ms = 0.0
     t_gn = [[] for _ in range(n)]  # wall time of the Python call
     t_gn_core = [[] for _ in range(n)]  # PlanResult.time_s (C++ search only)
     t_pa = [[] for _ in range(n)]
+    t_cc = [[] for _ in range(n)]
     exps = [0] * n
     mism = 0
     pa_len_ratio: List[float] = []
     pa_cuts = 0
     for rep in range(repeat):
         for i, s in enumerate(scens):
-            order = (0, 1) if (rep + i) % 2 == 0 else (1, 0)
+            order = (0, 1, 2) if (rep + i) % 2 == 0 else (2, 1, 0)
             for which in order:
                 if which == 0:
                     t0 = time.perf_counter()
@@ -130,6 +134,10 @@ def bench_map(name: str, per_map: int, repeat: int, pa) -> Dict:
                         exps[i] = r.expansions
                         if not (r.found and abs(r.cost - s.optimal_length) <= s.tolerance):
                             mism += 1
+                elif which == 2:
+                    t0 = time.perf_counter()
+                    planner_cc.plan(grid, s.start, s.goal)
+                    t_cc[i].append(time.perf_counter() - t0)
                 elif pa is not None:
                     si = s.start[1] * w + s.start[0]
                     gi = s.goal[1] * w + s.goal[0]
@@ -155,6 +163,7 @@ def bench_map(name: str, per_map: int, repeat: int, pa) -> Dict:
         "gridnav_median_ms": med(q_gn) * 1e3,
         "gridnav_core_median_ms": med(q_core) * 1e3,
         "pyastar2d_median_ms": med(q_pa) * 1e3 if q_pa else float("nan"),
+        "gridnav_cc_median_ms": med([med(t) for t in t_cc]) * 1e3,
         "expansions": sum(exps),
         "expansions_per_s": sum(exps) / core_total if core_total > 0 else 0.0,
         "pyastar2d_len_ratio": statistics.mean(pa_len_ratio) if pa_len_ratio else float("nan"),
@@ -214,10 +223,11 @@ def render(rows: List[Dict], pf: List[Dict], args, info: str) -> str:
            "(`pa len` = mean Euclidean length of its path / optimal length, `pa cuts` = its diagonal steps "
            "that touch a blocked corner). Its C function is timed directly (not its Python wrapper, which "
            "also copies and scans the whole grid per call). ratio = pyastar2d median / gridnav median "
-           "(> 1: gridnav faster).", "",
+           "(> 1: gridnav faster). `gridnav cc ms`: gridnav with corner_cutting=True (pyastar2d's "
+           "connectivity, diagonals still sqrt(2)), for a closer look at the cost of the harder problem.", "",
            "| map | size | queries | mism | gridnav ms | core ms | pyastar2d ms | ratio (call) | ratio (core) "
-           "| gridnav Mexp/s | prep ms | pa len | pa cuts |",
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+           "| gridnav Mexp/s | prep ms | pa len | pa cuts | gridnav cc ms |",
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         ratio = r["pyastar2d_median_ms"] / r["gridnav_median_ms"] if r["gridnav_median_ms"] > 0 else float("nan")
         ratio_c = (r["pyastar2d_median_ms"] / r["gridnav_core_median_ms"]
@@ -226,7 +236,7 @@ def render(rows: List[Dict], pf: List[Dict], args, info: str) -> str:
                    f"{r['gridnav_median_ms']:.3f} | {r['gridnav_core_median_ms']:.3f} | "
                    f"{r['pyastar2d_median_ms']:.3f} | {ratio:.2f} | {ratio_c:.2f} | "
                    f"{r['expansions_per_s'] / 1e6:.2f} | {r['prepare_ms']:.2f} | {r['pyastar2d_len_ratio']:.4f} | "
-                   f"{r['pyastar2d_corner_cuts']} |")
+                   f"{r['pyastar2d_corner_cuts']} | {r['gridnav_cc_median_ms']:.3f} |")
     if pf:
         out += ["", "pathfinding 1.0 (pure Python; AStarFinder, no corner cutting, octile), a few queries of "
                 "the small maps only (each query builds its pathfinding Grid outside the timed call):", "",

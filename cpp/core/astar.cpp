@@ -436,11 +436,11 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
     if (kArity == 4 && c0 + 3 < n) {
       // All four children exist (the common case): a two-round tournament on precomputed keys.
       const HeapKey k1 = heap_key(h[c0 + 1]), k2 = heap_key(h[c0 + 2]), k3 = heap_key(h[c0 + 3]);
-      const bool b01 = k1 < kc, b23 = k3 < k2;
-      const std::size_t a = b01 ? c0 + 1 : c0, bb = b23 ? c0 + 3 : c0 + 2;
+      const std::size_t b01 = k1 < kc, b23 = k3 < k2;
+      const std::size_t a = c0 + b01, bb = c0 + 2 + b23;
       const HeapKey ka = b01 ? k1 : kc, kb = b23 ? k3 : k2;
-      const bool ab = kb < ka;
-      c = ab ? bb : a;
+      const std::size_t ab = kb < ka;
+      c = a + ((bb - a) & (0 - ab));
       kc = ab ? kb : ka;
     } else {
       const std::size_t ce = std::min(c0 + kArity, n);
