@@ -63,7 +63,7 @@ demo: install
 	$(VENV)/bin/gridnav demo --out results
 
 bench: install
-	$(VPY) -m pip install -q pyastar2d
+	$(VPY) -m pip install -q pyastar2d pathfinding
 	$(VPY) bench/bench_astar.py
 
 clean:
