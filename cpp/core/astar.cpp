@@ -194,7 +194,7 @@ Status AStarPlanner::set_params(const SearchParams& params) {
 }
 
 std::size_t AStarPlanner::state_bytes() const {
-  return nodes_.capacity() * sizeof(NodeState) + blocked_.capacity() + heap_.capacity() * sizeof(HeapEntry);
+  return nodes_.capacity() * sizeof(NodeState) + heap_.capacity() * sizeof(HeapEntry);
 }
 
 void AStarPlanner::prepare(const Grid& grid) {
@@ -206,17 +206,9 @@ void AStarPlanner::prepare(const Grid& grid) {
   ph_ = ph;
   pad_ = pad;
   const std::size_t n = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
-  blocked_.assign(n, 1);
   const std::uint8_t* src = grid.data();
   const bool unk_free = params_.unknown_is_free;
-  for (int y = 0; y < grid.height(); ++y) {
-    std::uint8_t* row = blocked_.data() + static_cast<std::size_t>(y + pad) * pw + pad;
-    const std::uint8_t* srow = src + static_cast<std::size_t>(y) * grid.width();
-    for (int x = 0; x < grid.width(); ++x) {
-      const std::uint8_t v = srow[x];
-      row[x] = (v == kFree || (unk_free && v == kUnknown)) ? 0 : 1;
-    }
-  }
+  const int gw = grid.width(), gh = grid.height();
   if (!same_shape) {
     // Node state survives revisions of the same shape (stamps keep it valid); reallocate on shape change.
     nodes_.assign(n, NodeState{0.0, 0u, 0u});
@@ -226,27 +218,26 @@ void AStarPlanner::prepare(const Grid& grid) {
   move_cost_.clear();
   move_dx_.clear();
   move_dy_.clear();
-  swept_begin_.clear();
-  swept_off_.clear();
   for (const Move& m : nbh_.moves()) {
     move_off_.push_back(static_cast<std::int32_t>(m.dy * pw + m.dx));
     move_cost_.push_back(m.cost);
     move_dx_.push_back(m.dx);
     move_dy_.push_back(m.dy);
-    swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
-    for (const Cell2& c : m.swept) swept_off_.push_back(static_cast<std::int32_t>(c.y * pw + c.x));
   }
-  swept_begin_.push_back(static_cast<std::uint32_t>(swept_off_.size()));
   // Legal-move mask of every cell, once per grid revision: bit m is set when every cell move m sweeps
-  // (target included) is free. The search then never looks at the blocked map (and the corner-cutting
+  // (target included) is free. The search then never looks at the map itself (and the corner-cutting
   // rule costs nothing per expansion). Row by row, so the inner loops vectorise.
+  // Read straight from the grid (outside = blocked), so no padded copy of the map is kept: the per-cell
+  // search state stays NodeState (16 bytes) alone.
   mask_row_.assign(static_cast<std::size_t>(pw), 0u);
-  const std::uint8_t* bl = blocked_.data();
   const int nm = static_cast<int>(move_off_.size());
+  const std::vector<Move>& moves = nbh_.moves();
+  auto cell_blocked = [&](std::uint8_t v) { return !(v == kFree || (unk_free && v == kUnknown)); };
   for (int y = 0; y < ph; ++y) {
     const std::size_t base = static_cast<std::size_t>(y) * pw;
     NodeState* nrow = nodes_.data() + base;
-    if (y < pad || y >= ph - pad) {
+    const int gy = y - pad;
+    if (gy < 0 || gy >= gh) {
       for (int x = 0; x < pw; ++x) nrow[x].info = 0u;
       continue;
     }
@@ -255,13 +246,26 @@ void AStarPlanner::prepare(const Grid& grid) {
     for (int x = 0; x < pw; ++x) mrow[x] = 0u;
     for (int m = 0; m < nm; ++m) {
       const std::uint32_t bit = 1u << m;
-      for (std::uint32_t k = swept_begin_[m]; k < swept_begin_[m + 1]; ++k) {
-        const std::uint8_t* sw = bl + static_cast<std::ptrdiff_t>(base) + swept_off_[k];
-        for (int x = pad; x < pw - pad; ++x) mrow[x] |= sw[x] ? bit : 0u;
+      for (const Cell2& c : moves[m].swept) {
+        const int sy = gy + c.y;
+        if (sy < 0 || sy >= gh) {
+          for (int x = pad; x < pw - pad; ++x) mrow[x] |= bit;
+          continue;
+        }
+        const std::uint8_t* srow = src + static_cast<std::size_t>(sy) * gw;
+        // Grid columns gx = x - pad; swept column gx + c.x must lie in [0, gw).
+        const int x_lo = std::max(pad, pad - c.x), x_hi = std::min(pw - pad, gw + pad - c.x);
+        for (int x = pad; x < x_lo; ++x) mrow[x] |= bit;
+        for (int x = std::max(x_hi, pad); x < pw - pad; ++x) mrow[x] |= bit;
+        for (int x = x_lo; x < x_hi; ++x) mrow[x] |= cell_blocked(srow[x - pad + c.x]) ? bit : 0u;
       }
     }
     const std::uint32_t all = (1u << nm) - 1u;  // nm <= 24
-    for (int x = 0; x < pw; ++x) nrow[x].info = bl[base + x] ? 0u : (~mrow[x] & all);
+    const std::uint8_t* own = src + static_cast<std::size_t>(gy) * gw;
+    for (int x = 0; x < pw; ++x) {
+      const int gx = x - pad;
+      nrow[x].info = (gx < 0 || gx >= gw || cell_blocked(own[gx])) ? 0u : (~mrow[x] & all);
+    }
   }
   cached_revision_ = grid.revision();
   cached_unknown_free_ = unk_free;

@@ -149,17 +149,14 @@ class AStarPlanner {
   SearchParams params_;
   Status params_status_ = Status::Success;
   Neighborhood nbh_;
-  // Padded blocked map (border of radius cells), rebuilt only when the grid's revision changes.
-  std::vector<std::uint8_t> blocked_;
+  // Legal-move masks live in NodeState::info, rebuilt only when the grid's revision changes.
   std::uint64_t cached_revision_ = 0;
   bool cached_unknown_free_ = false;
   int pw_ = 0, ph_ = 0, pad_ = 0;
-  // Moves as padded-index offsets (int32), costs and displacements; swept offsets flattened (used by prepare()).
+  // Moves as padded-index offsets (int32), costs and displacements.
   std::vector<std::int32_t> move_off_;
   std::vector<double> move_cost_;
   std::vector<std::int32_t> move_dx_, move_dy_;
-  std::vector<std::uint32_t> swept_begin_;
-  std::vector<std::int32_t> swept_off_;
   std::vector<std::uint32_t> mask_row_;  // scratch row for the legal-move masks (prepare())
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;

@@ -19,8 +19,8 @@ TEST(Hardening, StateLayoutIsSixteenBytesPerCell) {
   AStarPlanner p;
   ASSERT_TRUE(p.plan(g, {0, 0}, {99, 49}).found());
   const std::size_t padded = 102u * 52u;  // radius-1 border
-  EXPECT_GE(p.state_bytes(), padded * 17u);
-  EXPECT_LE(p.state_bytes(), padded * 17u + 24u * 100u * 50u * 8u);
+  EXPECT_GE(p.state_bytes(), padded * 16u);  // NodeState per padded cell, nothing else per cell
+  EXPECT_LE(p.state_bytes(), padded * 16u + 24u * 100u * 50u * 8u);
 }
 
 TEST(Hardening, MaxExpansionsStopsExactly) {
