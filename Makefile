@@ -15,7 +15,7 @@ ifeq ($(shell $(PYTHON) -c 'import sys; print(sys.prefix)' 2>/dev/null),/usr)
 APT_PACKAGES += python3-venv python3-dev
 endif
 
-.PHONY: all deps venv install cpp test test-cpp test-python demo bench clean
+.PHONY: all deps venv install cpp test test-cpp test-python demo bench stubs clean
 
 all: test
 
@@ -65,6 +65,12 @@ demo: install
 bench: install
 	$(VPY) -m pip install -q pyastar2d pathfinding
 	$(VPY) bench/bench_astar.py
+
+# Regenerates python/gridnav/_core.pyi from the built module (commit the result; it is not hand-edited).
+stubs: install
+	$(VPY) -m pip install -q pybind11-stubgen
+	rm -rf build/stubs && $(VENV)/bin/pybind11-stubgen gridnav._core -o build/stubs
+	cp build/stubs/gridnav/_core.pyi python/gridnav/_core.pyi
 
 clean:
 	rm -rf build $(VENV) results

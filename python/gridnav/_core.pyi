@@ -1,0 +1,817 @@
+"""
+gridnav compiled core (private: use the gridnav package)
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'default_concave_library_text', 'detect_concave', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'swept_cells']
+class Status:
+    """
+    Outcome of a planning query (as OMPL's PlannerStatus).
+    
+    Members:
+    
+      SUCCESS
+    
+      NO_PATH
+    
+      INVALID_START
+    
+      INVALID_GOAL
+    
+      BUDGET_EXCEEDED
+    
+      INVALID_ARGUMENT
+    
+      PARSE_ERROR
+    """
+    BUDGET_EXCEEDED: typing.ClassVar[Status]
+    INVALID_ARGUMENT: typing.ClassVar[Status]
+    INVALID_GOAL: typing.ClassVar[Status]
+    INVALID_START: typing.ClassVar[Status]
+    NO_PATH: typing.ClassVar[Status]
+    PARSE_ERROR: typing.ClassVar[Status]
+    SUCCESS: typing.ClassVar[Status]
+    __members__: typing.ClassVar[dict[str, Status]]
+    @typing.overload
+    def __eq__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Grid:
+    """
+    2-D occupancy grid. `occupied` is indexed [y, x] (nonzero = blocked); the centre of cell (x, y)
+    is origin + R(origin_yaw) @ ((x + 0.5) * resolution, (y + 0.5) * resolution), metres.
+    `unknown` (optional mask) marks unobserved cells, which planners treat as blocked unless asked.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __eq__(self, arg0: Grid) -> bool:
+        ...
+    def __getstate__(self) -> tuple[int, int, float, float, float, float, bytes]:
+        ...
+    def __init__(self, occupied: typing.Any, resolution: typing.Any = 1.0, origin: typing.Any = (0.0, 0.0), origin_yaw: typing.Any = 0.0, unknown: typing.Any = None) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def cell_to_world(self, x: typing.Any, y: typing.Any) -> tuple[float, float]:
+        """
+        world coordinates (m) of the centre of cell (x, y)
+        """
+    def copy(self) -> Grid:
+        """
+        a deep copy
+        """
+    def count(self, state: typing.Any) -> int:
+        """
+        number of cells with the given state (FREE, OCCUPIED, UNKNOWN)
+        """
+    def in_bounds(self, x: typing.Any, y: typing.Any) -> bool:
+        ...
+    def is_free(self, x: typing.Any, y: typing.Any, unknown_is_free: bool = False) -> bool:
+        """
+        True when cell (x, y) is inside the grid and free
+        """
+    def set_cell(self, x: typing.Any, y: typing.Any, state: typing.Any) -> None:
+        """
+        sets one cell (modifies this grid in place)
+        """
+    def world_to_cell(self, x: typing.Any, y: typing.Any) -> tuple[int, int]:
+        """
+        cell (x, y) containing the world point (m); may be out of bounds
+        """
+    @property
+    def cells(self) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        read-only uint8 view [y, x]: 0 free, 1 occupied, 2 unknown (no copy)
+        """
+    @property
+    def free(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        bool array [y, x]: free cells
+        """
+    @property
+    def height(self) -> int:
+        """
+        number of rows (y)
+        """
+    @property
+    def occupied(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        bool array [y, x]: blocked cells (a copy)
+        """
+    @property
+    def origin(self) -> tuple[float, float]:
+        """
+        world position (m) of cell (0, 0)'s outer corner
+        """
+    @property
+    def origin_yaw(self) -> float:
+        """
+        rotation of the grid in the world, radians
+        """
+    @property
+    def resolution(self) -> float:
+        """
+        metres per cell
+        """
+    @property
+    def revision(self) -> int:
+        """
+        changes whenever the content changes
+        """
+    @property
+    def shape(self) -> tuple[int, int]:
+        """
+        (height, width), as numpy
+        """
+    @property
+    def unknown(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        bool array [y, x]: unknown cells (a copy)
+        """
+    @property
+    def width(self) -> int:
+        """
+        number of columns (x)
+        """
+class HeuristicKind:
+    """
+    Members:
+    
+      AUTO
+    
+      ZERO
+    
+      MANHATTAN
+    
+      OCTILE
+    
+      EUCLIDEAN
+    
+      CHEBYSHEV
+    """
+    AUTO: typing.ClassVar[HeuristicKind]
+    CHEBYSHEV: typing.ClassVar[HeuristicKind]
+    EUCLIDEAN: typing.ClassVar[HeuristicKind]
+    MANHATTAN: typing.ClassVar[HeuristicKind]
+    OCTILE: typing.ClassVar[HeuristicKind]
+    ZERO: typing.ClassVar[HeuristicKind]
+    __members__: typing.ClassVar[dict[str, HeuristicKind]]
+    @typing.overload
+    def __eq__(self, other: HeuristicKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HeuristicKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class WeightMode:
+    """
+    Members:
+    
+      CONSTANT
+    
+      DYNAMIC_X
+    """
+    CONSTANT: typing.ClassVar[WeightMode]
+    DYNAMIC_X: typing.ClassVar[WeightMode]
+    __members__: typing.ClassVar[dict[str, WeightMode]]
+    @typing.overload
+    def __eq__(self, other: WeightMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: WeightMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class DxZeroRule:
+    """
+    Members:
+    
+      USE_DY
+    
+      CONSTANT
+    """
+    CONSTANT: typing.ClassVar[DxZeroRule]
+    USE_DY: typing.ClassVar[DxZeroRule]
+    __members__: typing.ClassVar[dict[str, DxZeroRule]]
+    @typing.overload
+    def __eq__(self, other: DxZeroRule) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: DxZeroRule) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SearchParams:
+    corner_cutting: bool
+    dx_zero: DxZeroRule
+    heuristic: HeuristicKind
+    unknown_is_free: bool
+    weight_mode: WeightMode
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> Status:
+        ...
+    @property
+    def beta(self) -> float:
+        ...
+    @beta.setter
+    def beta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_expansions(self) -> int:
+        ...
+    @max_expansions.setter
+    def max_expansions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def neighborhood(self) -> int:
+        ...
+    @neighborhood.setter
+    def neighborhood(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def node_penalty(self) -> float:
+        ...
+    @node_penalty.setter
+    def node_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def time_limit_s(self) -> float:
+        ...
+    @time_limit_s.setter
+    def time_limit_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def weight(self) -> float:
+        ...
+    @weight.setter
+    def weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PathMetrics:
+    """
+    Metrics of a polyline path (units of its points).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        sum of segment lengths
+        """
+    @property
+    def nodes(self) -> int:
+        """
+        number of vertices
+        """
+    @property
+    def turning_angle_deg(self) -> float:
+        """
+        sum of absolute heading changes, degrees
+        """
+    @property
+    def turns(self) -> int:
+        """
+        vertices where the heading changes
+        """
+class PlanResult:
+    """
+    Result of a planning query.
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cost(self) -> float:
+        """
+        sum of move costs, cells
+        """
+    @property
+    def expansions(self) -> int:
+        """
+        nodes taken off the open list and expanded
+        """
+    @property
+    def found(self) -> bool:
+        """
+        True when status is SUCCESS
+        """
+    @property
+    def length(self) -> float:
+        """
+        path length, cells
+        """
+    @property
+    def message(self) -> str:
+        """
+        readable reason when not found
+        """
+    @property
+    def metrics(self) -> PathMetrics:
+        ...
+    @property
+    def nodes(self) -> int:
+        """
+        path vertices
+        """
+    @property
+    def path(self) -> typing.Any:
+        """
+        (N, 2) array of (x, y) cells, start and goal included (float waypoints for HHO); empty when not found
+        """
+    @property
+    def status(self) -> Status:
+        """
+        gridnav.Status
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        wall-clock search time, seconds
+        """
+    @property
+    def turning_angle_deg(self) -> float:
+        """
+        sum of absolute heading changes, degrees
+        """
+    @property
+    def turns(self) -> int:
+        """
+        heading changes
+        """
+class AStarPlanner:
+    def __init__(self, params: SearchParams) -> None:
+        ...
+    def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex, penalty_mask: typing.Any = None) -> PlanResult:
+        ...
+    def set_params(self, arg0: SearchParams) -> Status:
+        ...
+    @property
+    def params(self) -> SearchParams:
+        ...
+    @property
+    def state_bytes(self) -> int:
+        ...
+class ConcaveShape:
+    """
+    One oriented shape of a concave-shape library.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def base(self) -> int:
+        """
+        index of the shape as written in the library text
+        """
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def rows(self) -> list:
+        """
+        the pattern rows (characters # . _ ?)
+        """
+    @property
+    def width(self) -> int:
+        ...
+class ConcaveLibrary:
+    @staticmethod
+    def default_library() -> ConcaveLibrary:
+        ...
+    @property
+    def base_shapes(self) -> list[ConcaveShape]:
+        ...
+    @property
+    def max_extent(self) -> int:
+        ...
+    @property
+    def shapes(self) -> list[ConcaveShape]:
+        ...
+class ImprovedParams:
+    concave: bool
+    search: SearchParams
+    def __init__(self) -> None:
+        ...
+    @property
+    def window(self) -> int:
+        ...
+    @window.setter
+    def window(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class ImprovedAStarPlanner:
+    def __init__(self, params: ImprovedParams, library: ConcaveLibrary) -> None:
+        ...
+    def mask(self, arg0: Grid) -> typing.Any:
+        ...
+    def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
+        ...
+    @property
+    def last_detect_time_s(self) -> float:
+        ...
+    @property
+    def library(self) -> ConcaveLibrary:
+        ...
+    @property
+    def params(self) -> ImprovedParams:
+        ...
+    @property
+    def status(self) -> Status:
+        ...
+class HhoEncoding:
+    """
+    How an HHO hawk encodes its waypoints.
+    
+    Members:
+    
+      POINTS
+    
+      OFFSETS
+    """
+    OFFSETS: typing.ClassVar[HhoEncoding]
+    POINTS: typing.ClassVar[HhoEncoding]
+    __members__: typing.ClassVar[dict[str, HhoEncoding]]
+    @typing.overload
+    def __eq__(self, other: HhoEncoding) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HhoEncoding) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class HhoInit:
+    """
+    Initial population of the HHO planner.
+    
+    Members:
+    
+      UNIFORM
+    
+      LINE
+    """
+    LINE: typing.ClassVar[HhoInit]
+    UNIFORM: typing.ClassVar[HhoInit]
+    __members__: typing.ClassVar[dict[str, HhoInit]]
+    @typing.overload
+    def __eq__(self, other: HhoInit) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HhoInit) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class HhoParams:
+    """
+    Parameters of the Harris Hawks Optimization planner.
+    """
+    centered_frame: bool
+    encoding: HhoEncoding
+    init: HhoInit
+    keep_feasible: bool
+    sort_waypoints: bool
+    unknown_is_free: bool
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> Status:
+        ...
+    @property
+    def cell_penalty(self) -> float:
+        ...
+    @cell_penalty.setter
+    def cell_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def energy_scale(self) -> float:
+        ...
+    @energy_scale.setter
+    def energy_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hawks(self) -> int:
+        ...
+    @hawks.setter
+    def hawks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def init_spread(self) -> float:
+        ...
+    @init_spread.setter
+    def init_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def jump_scale(self) -> float:
+        ...
+    @jump_scale.setter
+    def jump_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def length_penalty(self) -> float:
+        ...
+    @length_penalty.setter
+    def length_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def levy_beta(self) -> float:
+        ...
+    @levy_beta.setter
+    def levy_beta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def levy_scale(self) -> float:
+        ...
+    @levy_scale.setter
+    def levy_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def segment_penalty(self) -> float:
+        ...
+    @segment_penalty.setter
+    def segment_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def waypoints(self) -> int:
+        ...
+    @waypoints.setter
+    def waypoints(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class HhoPlanner:
+    def __init__(self, params: HhoParams) -> None:
+        ...
+    def fitness_of(self, grid: Grid, polyline: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> float:
+        ...
+    def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
+        ...
+    def set_params(self, arg0: HhoParams) -> Status:
+        ...
+    @property
+    def best_polyline(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        best polyline of the last plan (start, waypoints, goal), also when it collides
+        """
+    @property
+    def history(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        best fitness after each iteration of the last plan (cells)
+        """
+    @property
+    def initial_population(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        initial population of the last plan, (N, K, 2) waypoints in cell coordinates
+        """
+    @property
+    def params(self) -> HhoParams:
+        ...
+class Xoshiro256:
+    """
+    The HHO planner's random generator (xoshiro256** seeded by splitmix64).
+    """
+    def __init__(self, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        ...
+    def next(self) -> int:
+        ...
+    def normal(self) -> float:
+        ...
+    def uniform(self) -> float:
+        ...
+def _grid_from_cells(cells: typing.Annotated[numpy.typing.ArrayLike, numpy.uint8], resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, ox: typing.SupportsFloat | typing.SupportsIndex = 0.0, oy: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Grid:
+    """
+    Grid from a uint8 state array [y, x] (0 free, 1 occupied, 2 unknown).
+    """
+def default_concave_library_text() -> str:
+    ...
+def detect_concave(grid: Grid, library: ConcaveLibrary, window: typing.SupportsInt | typing.SupportsIndex, unknown_is_free: bool = False) -> numpy.typing.NDArray[numpy.bool]:
+    ...
+def escaping_energy(e0: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsInt | typing.SupportsIndex, iterations: typing.SupportsInt | typing.SupportsIndex, energy_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
+    ...
+def jump_strength(r5: typing.SupportsFloat | typing.SupportsIndex, jump_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
+    ...
+def levy_sigma(beta: typing.SupportsFloat | typing.SupportsIndex = 1.5) -> float:
+    ...
+def levy_step(u: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex, beta: typing.SupportsFloat | typing.SupportsIndex = 1.5, scale: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> float:
+    ...
+def load_octomap(path: str, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown: str = 'occupied') -> tuple:
+    """
+    Reads a .bt/.ot and projects [z_min, z_max]; returns (grid or None, error message).
+    """
+def octomap_convert(src: str, dst: str) -> None:
+    """
+    Rewrites a tree file as .bt (writeBinary) or .ot (write), by dst's extension.
+    """
+def octomap_info(path: str) -> dict:
+    """
+    resolution, node / leaf counts and metric bounding box of a tree file.
+    """
+def octomap_leaves(path: str) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    (N, 5) float array of the tree's leaves: x, y, z (centre, m), edge (m), occupied (0/1).
+    """
+def parse_concave_library(arg0: str) -> tuple:
+    ...
+def parse_movingai_map(data: bytes) -> tuple:
+    """
+    Parses MovingAI .map text; returns (grid or None, error line, error message).
+    """
+def parse_ros_map_yaml(data: bytes) -> tuple:
+    """
+    Parses map_server YAML; returns (dict or None, error line, error message).
+    """
+def path_metrics(xy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], angle_tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> PathMetrics:
+    ...
+def ros_image_to_grid(pixels: numpy.ndarray, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: tuple, negate: bool, occupied_thresh: typing.SupportsFloat | typing.SupportsIndex, free_thresh: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'trinary', lethal_threshold: typing.SupportsInt | typing.SupportsIndex = 100) -> tuple:
+    """
+    map_server pixel -> occupancy conversion; returns (grid or None, int8 occupancy [y, x] (-1..100), message).
+    """
+def segment_blocked_cells(grid: Grid, x0: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex, x1: typing.SupportsFloat | typing.SupportsIndex, y1: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> int:
+    ...
+def segment_blocked_length(grid: Grid, x0: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex, x1: typing.SupportsFloat | typing.SupportsIndex, y1: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> float:
+    """
+    length of the segment inside blocked cells (cells)
+    """
+def swept_cells(dx: typing.SupportsInt | typing.SupportsIndex, dy: typing.SupportsInt | typing.SupportsIndex, closed: bool = True) -> numpy.typing.NDArray[numpy.int64]:
+    ...
+FREE: int = 0
+HAS_OCTOMAP: bool = True
+OCCUPIED: int = 1
+UNKNOWN: int = 2
