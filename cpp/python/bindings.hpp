@@ -13,6 +13,8 @@ void bind_status(py::module_& m);
 void bind_grid(py::module_& m);
 void bind_search(py::module_& m);
 void bind_movingai(py::module_& m);
+void bind_distance_field(py::module_& m);
+void bind_dwa(py::module_& m);
 
 /// (N, 2) array of cell coordinates (int64) from a cell path.
 py::array_t<std::int64_t> cells_to_array(const std::vector<gridnav::Cell2>& path);

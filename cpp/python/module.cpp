@@ -7,4 +7,6 @@ PYBIND11_MODULE(_core, m) {
   gridnav_py::bind_grid(m);
   gridnav_py::bind_search(m);
   gridnav_py::bind_movingai(m);
+  gridnav_py::bind_distance_field(m);
+  gridnav_py::bind_dwa(m);
 }

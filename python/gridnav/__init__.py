@@ -8,6 +8,8 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics
+from .dwa import DWA, DWAConfig
+from .simulate import SimulationResult, simulate
 
 __version__ = "0.1.0"
 
@@ -16,12 +18,16 @@ __all__ = [
     "OCCUPIED",
     "UNKNOWN",
     "AStar",
+    "DWA",
+    "DWAConfig",
     "Grid",
     "PathMetrics",
     "PlanResult",
     "Scenario",
+    "SimulationResult",
     "Status",
     "load_map",
     "load_scenarios",
     "path_metrics",
+    "simulate",
 ]

@@ -1,0 +1,518 @@
+#include "gridnav/dwa.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gridnav {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+inline bool finite(double v) { return std::isfinite(v); }
+inline double wrap_angle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return a - kPi;
+}
+inline double clampd(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+inline double seg_dist2(double px, double py, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y;
+  const double l2 = ex * ex + ey * ey;
+  double t = l2 > 0.0 ? ((px - a.x) * ex + (py - a.y) * ey) / l2 : 0.0;
+  t = clampd(t, 0.0, 1.0);
+  const double dx = a.x + t * ex - px, dy = a.y + t * ey - py;
+  return dx * dx + dy * dy;
+}
+}  // namespace
+
+Status DwaLimits::validate() const {
+  if (!finite(max_speed) || !finite(min_speed) || !finite(max_yaw_rate) || !finite(max_accel) || !finite(max_yaw_accel))
+    return Status::InvalidArgument;
+  if (!(max_yaw_rate > 0.0) || !(max_accel > 0.0) || !(max_yaw_accel > 0.0) || !(max_speed > 0.0)) return Status::InvalidArgument;
+  if (min_speed > max_speed) return Status::InvalidArgument;
+  return Status::Success;
+}
+
+Status DwaConfig::validate() const {
+  if (limits.validate() != Status::Success) return Status::InvalidArgument;
+  if (v_samples < 1 || w_samples < 1 || v_samples > 1000 || w_samples > 1000) return Status::InvalidArgument;
+  if (!(dt > 0.0) || !finite(dt) || !(predict_time >= dt) || !finite(predict_time) || predict_time / dt > 10000.0)
+    return Status::InvalidArgument;
+  const double nonneg[] = {robot_radius, goal_tolerance, weights.heading, weights.clearance, weights.velocity,
+                           weights.path, k2_min, k2_max, clearance_cap, lookahead};
+  for (double v : nonneg)
+    if (!(v >= 0.0) || !finite(v)) return Status::InvalidArgument;
+  if (k2_min > k2_max || !(clearance_cap > 0.0)) return Status::InvalidArgument;
+  if (!(yaw_rate_share >= 0.0 && yaw_rate_share <= 1.0)) return Status::InvalidArgument;
+  return Status::Success;
+}
+
+int DwaConfig::steps() const {
+  const int n = static_cast<int>(std::lround(predict_time / dt));
+  return n < 1 ? 1 : n;
+}
+
+VelocityWindow dynamic_window(const UnicycleState& s, const DwaLimits& l, double dt) {
+  VelocityWindow w;
+  const double v = finite(s.v) ? s.v : 0.0, yr = finite(s.w) ? s.w : 0.0;
+  w.v_min = clampd(v - l.max_accel * dt, l.min_speed, l.max_speed);
+  w.v_max = clampd(v + l.max_accel * dt, l.min_speed, l.max_speed);
+  w.w_min = clampd(yr - l.max_yaw_accel * dt, -l.max_yaw_rate, l.max_yaw_rate);
+  w.w_max = clampd(yr + l.max_yaw_accel * dt, -l.max_yaw_rate, l.max_yaw_rate);
+  return w;
+}
+
+void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out) {
+  // Exact arc: x(t) = x0 + v/w (sin(th0 + w t) - sin th0), y(t) = y0 - v/w (cos(th0 + w t) - cos th0).
+  // The heading's sine/cosine advance by one rotation per step (one sincos per candidate).
+  double c = std::cos(s.theta), sn = std::sin(s.theta);
+  const double dth = w * dt;
+  const double cd = std::cos(dth), sd = std::sin(dth);
+  double x = s.x, y = s.y, th = s.theta;
+  const bool straight = std::fabs(dth) < 1e-9;
+  const double r = straight ? 0.0 : v / w;
+  for (int k = 0; k < steps; ++k) {
+    const double c1 = c * cd - sn * sd, s1 = sn * cd + c * sd;
+    if (straight) {
+      x += v * dt * c;
+      y += v * dt * sn;
+    } else {
+      x += r * (s1 - sn);
+      y -= r * (c1 - c);
+    }
+    c = c1;
+    sn = s1;
+    th += dth;
+    out[k] = Pose2{x, y, wrap_angle(th)};
+  }
+}
+
+double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg) {
+  if (n <= 0) return 0.0;
+  if (n == 1) {
+    if (seg) *seg = 0;
+    return std::hypot(p.x - path[0].x, p.y - path[0].y);
+  }
+  double best = 1e300;
+  int bi = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double d2 = seg_dist2(p.x, p.y, path[i], path[i + 1]);
+    if (d2 < best) {
+      best = d2;
+      bi = i;
+    }
+  }
+  if (seg) *seg = bi;
+  return std::sqrt(best);
+}
+
+namespace {
+bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, double radius, bool unknown_is_free) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  const double step = 0.25 * f.resolution();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+  for (int i = 0; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    if (clearance_hybrid(g, f, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, radius + f.resolution(), unknown_is_free) < radius)
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, const DistanceField& field,
+                      double robot_radius_m, double lookahead_m, bool unknown_is_free, int* segment) {
+  if (n <= 1) {
+    if (segment) *segment = 0;
+    return n == 1 ? path[0] : pos;
+  }
+  int seg = 0;
+  distance_to_polyline(pos, path, n, &seg);
+  // u(h) = 1 - n1(h) / n2 grows as n1 (remaining length to the goal) shrinks, so the arg-max is the passable
+  // candidate farthest along the path: walk forward from the robot's projection and keep the last passable
+  // node; n2 only rescales u and does not change the choice.
+  const double need = robot_radius_m;
+  const double step = std::max(0.5 * field.resolution(), 1e-3);
+  Point2 best = path[std::min(seg + 1, n - 1)];
+  int best_seg = std::min(seg + 1, n - 1) - 1 < 0 ? 0 : std::min(seg + 1, n - 1) - 1;
+  bool found = false;
+  // projection of pos on the closest segment
+  const Point2 a = path[seg], b = path[seg + 1];
+  const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+  double t0 = l2 > 0.0 ? clampd(((pos.x - a.x) * ex + (pos.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  double arc = 0.0;
+  for (int i = seg; i + 1 < n; ++i) {
+    const Point2 p0 = path[i], p1 = path[i + 1];
+    const double len = std::hypot(p1.x - p0.x, p1.y - p0.y);
+    const double s_start = (i == seg) ? t0 * len : 0.0;
+    bool beyond = false;
+    for (double s = s_start + step;; s += step) {
+      const bool at_end = s >= len;
+      const double ss = at_end ? len : s;
+      const double f = len > 0.0 ? ss / len : 1.0;
+      const Point2 h{p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)};
+      if (std::hypot(h.x - pos.x, h.y - pos.y) > lookahead_m) {
+        beyond = true;
+        break;
+      }
+      if (segment_clear(pos, h, grid, field, need, unknown_is_free)) {
+        best = h;
+        best_seg = i;
+        found = true;
+      }
+      if (at_end) break;
+    }
+    arc += len - s_start;
+    if (beyond || arc > 4.0 * lookahead_m) break;
+  }
+  (void)found;
+  if (segment) *segment = best_seg;
+  return best;
+}
+
+// ---- critics ---------------------------------------------------------------------------------
+bool HeadingCritic::prepare(const CriticContext& ctx) {
+  target_ = ctx.heading_target;
+  return true;
+}
+
+double HeadingCritic::score(const TrajectoryView& t) {
+  const Pose2& e = t.poses[t.size - 1];
+  const double dx = target_.x - e.x, dy = target_.y - e.y;
+  if (dx * dx + dy * dy < 1e-12) return 0.0;
+  return std::fabs(wrap_angle(std::atan2(dy, dx) - e.theta));
+}
+
+bool ClearanceCritic::prepare(const CriticContext& ctx) {
+  ctx_ = ctx;
+  near_.clear();
+  const DwaConfig& c = *ctx.config;
+  const double reach = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time +
+                       c.robot_radius + c.clearance_cap;
+  for (int i = 0; i < ctx.disc_count; ++i) {
+    const MovingDisc& d = ctx.discs[i];
+    const double dist = std::hypot(d.x - ctx.state.x, d.y - ctx.state.y) - d.radius;
+    if (dist <= reach + std::hypot(d.vx, d.vy) * c.predict_time) near_.push_back(d);
+  }
+  return true;
+}
+
+double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
+  const DwaConfig& c = *ctx_.config;
+  const Grid& g = *ctx_.grid;
+  const double res = g.resolution();
+  const Point2 q = g.world_to_cell_continuous({x, y});
+  (void)res;
+  (void)q;
+  double best = clearance_hybrid(g, *ctx_.field, {x, y}, c.robot_radius + res, c.unknown_is_free) - c.robot_radius;
+  const_cast<ClearanceCritic*>(this)->last_static_ = true;
+  for (const MovingDisc& d : near_) {
+    const double dx = d.x + d.vx * t_s - x, dy = d.y + d.vy * t_s - y;
+    const double cl = std::sqrt(dx * dx + dy * dy) - d.radius - c.robot_radius;
+    if (cl < best) {
+      best = cl;
+      const_cast<ClearanceCritic*>(this)->last_static_ = false;
+    }
+  }
+  return best;
+}
+
+double ClearanceCritic::score(const TrajectoryView& t) {
+  const DwaConfig& c = *ctx_.config;
+  const double cap = c.clearance_cap;
+  const double brake = t.v * t.v / (2.0 * c.limits.max_accel) + std::fabs(t.v) * t.dt;
+  double min_cl = cap;
+  for (int k = 0; k < t.size; ++k) {
+    const double tk = (k + 1) * t.dt;
+    const double cl = clearance_at(t.poses[k].x, t.poses[k].y, tk);
+    if (cl <= 0.0) {
+      // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
+      const double arc = std::fabs(t.v) * (k * t.dt);
+      if (arc <= brake || k == 0) {
+        reason_ = last_static_ ? "collision_static" : "collision_moving";
+        return -1.0;
+      }
+      return cap;
+    }
+    if (cl < min_cl) min_cl = cl;
+  }
+  return cap - min_cl;
+}
+
+bool VelocityCritic::prepare(const CriticContext& ctx) {
+  limits_ = ctx.config->limits;
+  share_ = ctx.config->yaw_rate_share;
+  return true;
+}
+
+double VelocityCritic::score(const TrajectoryView& t) {
+  const double range = limits_.max_speed - limits_.min_speed;
+  const double lin = range > 0.0 ? (limits_.max_speed - t.v) / range : 0.0;
+  return (1.0 - share_) * lin + share_ * std::fabs(t.w) / limits_.max_yaw_rate;
+}
+
+bool PathDistanceCritic::prepare(const CriticContext& ctx) {
+  local_.clear();
+  if (ctx.path == nullptr || ctx.path_size < 1) return false;
+  const DwaConfig& c = *ctx.config;
+  const Point2 pos{ctx.state.x, ctx.state.y};
+  if (ctx.path_size == 1) {
+    local_.push_back(ctx.path[0]);
+    local_.push_back(ctx.path[0]);
+    bound_ = std::hypot(pos.x - ctx.path[0].x, pos.y - ctx.path[0].y) +
+             std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time + 1e-9;
+    return true;
+  }
+  // Exact pruning: every scored pose lies within R of the robot, so its distance to the path is at most
+  // D0 + R (D0 = robot-to-path distance); a segment farther than D0 + 2R from the robot cannot be closest.
+  const double R = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time;
+  const double d0 = distance_to_polyline(pos, ctx.path, ctx.path_size);
+  const double lim2 = (d0 + 2.0 * R + 1e-9) * (d0 + 2.0 * R + 1e-9);
+  bound_ = d0 + R + 1e-9;
+  // Walk the path merging collinear runs (same direction) into one segment.
+  Point2 a = ctx.path[0];
+  for (int i = 1; i < ctx.path_size; ++i) {
+    const Point2 b = ctx.path[i];
+    const bool last = i + 1 == ctx.path_size;
+    if (!last) {
+      const Point2 n = ctx.path[i + 1];
+      const double cr = (b.x - a.x) * (n.y - b.y) - (b.y - a.y) * (n.x - b.x);
+      const double dt = (b.x - a.x) * (n.x - b.x) + (b.y - a.y) * (n.y - b.y);
+      const double scale = std::hypot(b.x - a.x, b.y - a.y) * std::hypot(n.x - b.x, n.y - b.y);
+      if (std::fabs(cr) <= 1e-9 * (scale + 1e-300) && dt > 0.0) continue;  // b is inside a straight run
+    }
+    if (seg_dist2(pos.x, pos.y, a, b) <= lim2) {
+      local_.push_back(a);
+      local_.push_back(b);
+    }
+    a = b;
+  }
+  if (local_.empty()) return false;
+  return true;
+}
+
+double PathDistanceCritic::score(const TrajectoryView& t) {
+  double sum = 0.0;
+  const int m = static_cast<int>(local_.size()) / 2;
+  for (int j = 1; j <= 5; ++j) {
+    int k = static_cast<int>(std::lround(j * t.size / 5.0)) - 1;
+    k = k < 0 ? 0 : (k >= t.size ? t.size - 1 : k);
+    const double px = t.poses[k].x, py = t.poses[k].y;
+    double best = 1e300;
+    for (int s = 0; s < m; ++s) best = std::min(best, seg_dist2(px, py, local_[2 * s], local_[2 * s + 1]));
+    sum += std::sqrt(best);
+  }
+  return sum / 5.0;
+}
+
+// ---- planner ---------------------------------------------------------------------------------
+Dwa::Dwa(const DwaConfig& config, bool optimized) : config_(config), optimized_(optimized) {
+  critics_[0] = &heading_;
+  critics_[1] = &clearance_;
+  critics_[2] = &velocity_;
+  critics_[3] = &path_;
+  const int n = std::max(1, config_.v_samples) * std::max(1, config_.w_samples);
+  const int steps = config_.steps();
+  poses_.resize(static_cast<std::size_t>(steps > 0 && steps < 100000 ? steps : 1));
+  best_.reserve(poses_.size());
+  raw_.resize(static_cast<std::size_t>(n) * 4);
+  cand_v_.resize(static_cast<std::size_t>(n));
+  cand_w_.resize(static_cast<std::size_t>(n));
+  ok_.resize(static_cast<std::size_t>(n));
+}
+
+void Dwa::candidate_table(std::vector<double>* out) const {
+  out->assign(static_cast<std::size_t>(last_n_) * 7, 0.0);
+  for (int c = 0; c < last_n_; ++c) {
+    double* r = out->data() + 7 * c;
+    r[0] = cand_v_[c];
+    r[1] = cand_w_[c];
+    r[2] = ok_[c];
+    for (int j = 0; j < 4; ++j)
+      r[3 + j] = (ok_[c] && active_[j] && sum_s_[j] > 0.0) ? raw_[c * 4 + j] / sum_s_[j] : 0.0;
+  }
+}
+
+double Dwa::adaptive_k2(double v, double w, double w_dl, double w_do, double k2_min, double k2_max) {
+  const double num = (std::fabs(v) + std::fabs(w)) * w_dl;
+  if (!(w_do > 1e-9)) return num > 0.0 ? k2_max : k2_min;
+  const double k2 = num / w_do;
+  return clampd(finite(k2) ? k2 : k2_max, k2_min, k2_max);
+}
+
+Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Point2* path, int path_size,
+                 const MovingDisc* discs, int disc_count, DwaCommand* out) {
+  if (out == nullptr || config_.validate() != Status::Success) return Status::InvalidArgument;
+  *out = DwaCommand();
+  if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || !finite(goal.x) ||
+      !finite(goal.y) || grid.empty() || path_size < 0 || disc_count < 0 || (path_size > 0 && path == nullptr) ||
+      (disc_count > 0 && discs == nullptr))
+    return Status::InvalidArgument;
+  for (int i = 0; i < path_size; ++i)
+    if (!finite(path[i].x) || !finite(path[i].y)) return Status::InvalidArgument;
+  for (int i = 0; i < disc_count; ++i) {
+    const MovingDisc& d = discs[i];
+    if (!finite(d.x) || !finite(d.y) || !finite(d.vx) || !finite(d.vy) || !finite(d.radius) || d.radius < 0.0)
+      return Status::InvalidArgument;
+  }
+  // 1. Distance field of the static map (recomputed only when the grid content changes).
+  if (!field_.matches(grid, config_.unknown_is_free)) field_.compute(grid, config_.unknown_is_free);
+
+  const DwaLimits& L = config_.limits;
+  const double dt = config_.dt;
+  const int steps = config_.steps();
+  const Point2 pos{s.x, s.y};
+  const VelocityWindow win = dynamic_window(s, L, dt);
+  auto brake = [&](DwaCommand* c) {
+    c->v = clampd(s.v > 0 ? std::max(0.0, s.v - L.max_accel * dt) : std::min(0.0, s.v + L.max_accel * dt), win.v_min,
+                  win.v_max);
+    c->w = clampd(s.w > 0 ? std::max(0.0, s.w - L.max_yaw_accel * dt) : std::min(0.0, s.w + L.max_yaw_accel * dt),
+                  win.w_min, win.w_max);
+  };
+
+  // 2. Heading target: the dynamic sub-goal (optimised), a carrot lookahead metres along the path (plain), or the goal.
+  CriticContext ctx;
+  ctx.state = s;
+  ctx.goal = goal;
+  ctx.heading_target = goal;
+  ctx.field = &field_;
+  ctx.grid = &grid;
+  ctx.path = path;
+  ctx.path_size = path_size;
+  ctx.discs = discs;
+  ctx.disc_count = disc_count;
+  ctx.config = &config_;
+  if (path_size >= 1) {
+    if (optimized_) {
+      int sg = 0;
+      ctx.heading_target = select_subgoal(path, path_size, pos, grid, field_, config_.robot_radius, config_.lookahead,
+                                           config_.unknown_is_free, &sg);
+      out->subgoal_index = sg + 1;
+    } else {
+      int seg = 0;
+      distance_to_polyline(pos, path, path_size, &seg);
+      double left = config_.lookahead;
+      int i = seg + 1 < path_size ? seg + 1 : path_size - 1;
+      // distance from the robot's projection to the next vertex counts toward the lookahead
+      left -= std::hypot(path[i].x - pos.x, path[i].y - pos.y);
+      while (left > 0.0 && i + 1 < path_size) {
+        left -= std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+        ++i;
+      }
+      out->subgoal_index = i;
+      ctx.heading_target = path[i];
+    }
+  }
+  out->heading_target = ctx.heading_target;
+
+  // 3. w_do: robot centre to the nearest obstacle surface (static field, moving discs); w_dl: start to goal.
+  double w_do = field_.clearance(pos);
+  for (int i = 0; i < disc_count; ++i)
+    w_do = std::min(w_do, std::hypot(discs[i].x - s.x, discs[i].y - s.y) - discs[i].radius);
+  w_do = std::max(0.0, w_do);
+  out->obstacle_distance = w_do;
+  const Point2 start = path_size >= 1 ? path[0] : pos;
+  const double w_dl = std::hypot(goal.x - start.x, goal.y - start.y);
+  out->k2 = optimized_ ? adaptive_k2(s.v, s.w, w_dl, w_do, config_.k2_min, config_.k2_max) : config_.weights.clearance;
+
+  if (std::hypot(goal.x - s.x, goal.y - s.y) <= config_.goal_tolerance) {
+    out->goal_reached = true;
+    out->feasible = true;
+    brake(out);
+    best_.clear();
+    return Status::Success;
+  }
+
+  // 4. Prepare the critics once for this cycle.
+  heading_.weight = config_.weights.heading;
+  clearance_.weight = out->k2;
+  velocity_.weight = config_.weights.velocity;
+  path_.weight = config_.weights.path;
+  bool active[4];
+  for (int j = 0; j < 4; ++j) active[j] = critics_[j]->prepare(ctx);
+  if (!optimized_) active[3] = false;
+
+  // 5. Sample the window, roll out, score (no allocation in this loop).
+  const int nv = config_.v_samples, nw = config_.w_samples;
+  const int n = nv * nw;
+  double bound[4], sum_s[4];
+  for (int j = 0; j < 4; ++j) {
+    bound[j] = active[j] ? critics_[j]->cost_bound() : 0.0;
+    sum_s[j] = 0.0;
+  }
+  int scored = 0;
+  for (int iv = 0; iv < nv; ++iv) {
+    const double v = window_sample(win.v_min, win.v_max, iv, nv);
+    for (int iw = 0; iw < nw; ++iw) {
+      const int c = iv * nw + iw;
+      const double w = window_sample(win.w_min, win.w_max, iw, nw);
+      cand_v_[c] = v;
+      cand_w_[c] = w;
+      ok_[c] = 0;
+      rollout(s, v, w, dt, steps, poses_.data());
+      TrajectoryView tv{v, w, dt, poses_.data(), steps};
+      bool rejected = false;
+      for (int j = 0; j < 4 && !rejected; ++j) {
+        if (!active[j]) {
+          raw_[c * 4 + j] = 0.0;
+          continue;
+        }
+        const double cost = critics_[j]->score(tv);
+        if (cost < 0.0 || !finite(cost)) {
+          rejected = true;
+          const char* why = critics_[j]->reject_reason();
+          int r = 0;
+          while (r < out->n_reasons && out->rejections[r].reason != why) ++r;
+          if (r == out->n_reasons && r < DwaCommand::kMaxReasons) out->rejections[out->n_reasons++] = RejectTally{why, 0};
+          if (r < DwaCommand::kMaxReasons) ++out->rejections[r].count;
+          break;
+        }
+        raw_[c * 4 + j] = cost;
+      }
+      if (rejected) continue;
+      ok_[c] = 1;
+      ++scored;
+      for (int j = 0; j < 4; ++j) {
+        if (!active[j]) continue;
+        const double sc = std::max(0.0, bound[j] - raw_[c * 4 + j]);  // the paper's score (higher is better)
+        raw_[c * 4 + j] = sc;
+        sum_s[j] += sc;
+      }
+    }
+  }
+  out->candidates = n;
+  out->scored = scored;
+  last_n_ = n;
+  for (int j = 0; j < 4; ++j) {
+    sum_s_[j] = sum_s[j];
+    active_[j] = active[j];
+  }
+  if (scored == 0) {
+    out->feasible = false;
+    brake(out);
+    best_.clear();
+    return Status::Success;
+  }
+
+  // 6. Normalise each critic over the admissible set, n = s / sum(s) (the paper's r; Fox et al. 1997),
+  //    weight, and pick the largest g.
+  double best_g = -1.0;
+  int best = -1;
+  for (int c = 0; c < n; ++c) {
+    if (!ok_[c]) continue;
+    double g = 0.0;
+    for (int j = 0; j < 4; ++j)
+      if (active[j] && sum_s[j] > 0.0) g += critics_[j]->weight * raw_[c * 4 + j] / sum_s[j];
+    if (g > best_g) {
+      best_g = g;
+      best = c;
+    }
+  }
+  out->feasible = true;
+  out->v = cand_v_[best];
+  out->w = cand_w_[best];
+  out->score = best_g;
+  best_.resize(poses_.size());
+  rollout(s, out->v, out->w, dt, steps, best_.data());
+  return Status::Success;
+}
+
+}  // namespace gridnav

@@ -1,0 +1,281 @@
+#pragma once
+/// \file dwa.hpp
+/// Dynamic Window Approach (Fox, Burgard & Thrun 1997) and the optimised DWA of the paper
+/// "Optimized Dynamic Window Algorithm for Intelligent Robot Path Planning", split as nav2's DWB is:
+/// kinematic limits, a dynamic window + velocity sampler, a pure rollout, and critics with one small
+/// interface (prepare once per cycle, score per candidate; a negative score rejects with a reason).
+/// Critics return COSTS c >= 0 (lower is better, DWB's convention) and an upper bound B of their cost this
+/// cycle; the planner turns them into the paper's scores s = B - c (higher is better), normalises each
+/// critic over the admissible candidate set, n_i = s_i / sum_j s_j (the normalisation r of the paper's
+/// g, as Fox et al. 1997 normalise each component), and picks the largest g_i = sum_k weight_k n_ki.
+
+#include <cstdint>
+#include <vector>
+
+#include "gridnav/distance_field.hpp"
+#include "gridnav/grid.hpp"
+#include "gridnav/status.hpp"
+
+namespace gridnav {
+
+/// Unicycle state: position (m), heading (rad), linear speed (m/s), yaw rate (rad/s).
+struct UnicycleState {
+  double x = 0.0;      ///< metres
+  double y = 0.0;      ///< metres
+  double theta = 0.0;  ///< radians, world frame
+  double v = 0.0;      ///< linear speed, m/s
+  double w = 0.0;      ///< yaw rate, rad/s (positive = counter-clockwise)
+};
+
+/// Pose on a rollout: position (m) and heading (rad).
+struct Pose2 {
+  double x = 0.0;      ///< metres
+  double y = 0.0;      ///< metres
+  double theta = 0.0;  ///< radians
+};
+
+/// A moving disc obstacle with constant velocity (predicted linearly along the rollout).
+struct MovingDisc {
+  double x = 0.0;       ///< centre, metres
+  double y = 0.0;       ///< centre, metres
+  double vx = 0.0;      ///< velocity, m/s
+  double vy = 0.0;      ///< velocity, m/s
+  double radius = 0.0;  ///< metres
+};
+
+/// Kinematic limits of the robot (speeds and accelerations).
+struct DwaLimits {
+  double max_speed = 0.5;                      ///< m/s
+  double min_speed = 0.0;                      ///< m/s (negative allows reversing)
+  double max_yaw_rate = 1.0;                   ///< rad/s, symmetric
+  double max_accel = 0.2;                      ///< m/s^2 (paper: a_v = 0.2 m/s^2)
+  double max_yaw_accel = 20.0;                 ///< rad/s^2 (paper: a_w = 20, its table says rad; read as 20 rad/s^2)
+  /// Success when all values are finite, accelerations and max_yaw_rate positive, min_speed <= max_speed.
+  Status validate() const;
+  bool is_valid() const { return validate() == Status::Success; }  ///< validate() == Success
+};
+
+/// Critic weights k1..k4 of the paper's g = (k1 heading + k2 clearance + k3 velocity + k4 dynamic) / r.
+struct DwaWeights {
+  double heading = 0.05;    ///< k1
+  double clearance = 0.2;   ///< k2 (constant in plain DWA; the adaptive k2 is clamped to [k2_min, k2_max])
+  double velocity = 0.2;    ///< k3
+  double path = 0.1;        ///< k4, the five-point "dynamic" path-distance term (optimised DWA only)
+};
+
+/// Every parameter of the local planner.
+struct DwaConfig {
+  DwaLimits limits;             ///< speeds and accelerations
+  int v_samples = 20;           ///< linear speed samples across the window
+  int w_samples = 20;           ///< yaw rate samples across the window
+  double dt = 0.1;              ///< control period and rollout step, seconds (paper: 0.1 s)
+  double predict_time = 3.0;    ///< rollout horizon, seconds
+  double robot_radius = 0.2;    ///< metres (disc robot)
+  double goal_tolerance = 0.3;  ///< metres: goal reached when the centre is this close
+  DwaWeights weights;           ///< k1..k4
+  double k2_min = 0.2;          ///< lower clamp of the adaptive k2 (= the paper's constant k2)
+  double k2_max = 1.0;          ///< upper clamp of the adaptive k2 (bounded as w_do -> 0)
+  double clearance_cap = 1.0;   ///< metres: clearance beyond this scores as this (obstacles far away do not matter)
+  double yaw_rate_share = 0.25; ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
+  double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
+  bool unknown_is_free = false; ///< treat unknown cells as free for clearance
+  /// Success when the limits are valid and every other value is finite and in range.
+  Status validate() const;
+  bool is_valid() const { return validate() == Status::Success; }  ///< validate() == Success
+  int steps() const;  ///< rollout steps = round(predict_time / dt), at least 1
+};
+
+/// The dynamic window: velocities reachable within one dt, intersected with the speed limits.
+struct VelocityWindow {
+  double v_min = 0.0;  ///< m/s
+  double v_max = 0.0;  ///< m/s
+  double w_min = 0.0;  ///< rad/s
+  double w_max = 0.0;  ///< rad/s
+};
+
+/// v in [v_t - a_v dt, v_t + a_v dt], w in [w_t - a_w dt, w_t + a_w dt], each clamped into the limits.
+VelocityWindow dynamic_window(const UnicycleState& s, const DwaLimits& limits, double dt);
+
+/// The i-th of n evenly spaced samples over [lo, hi] (the midpoint when n == 1).
+inline double window_sample(double lo, double hi, int i, int n) {
+  return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+/// Pure rollout with exact arc integration at constant (v, w): writes the poses at t = dt, 2 dt, ..., steps dt.
+void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out);
+
+/// Distance (m) from p to the polyline path[0..n) (n >= 1); also its closest segment index if seg != nullptr.
+double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg = nullptr);
+
+/// Dynamic sub-goal (paper, third enhancement). The candidate nodes h are points of the global path ahead
+/// of the robot's closest point: every vertex ahead and, between vertices, points every half cell (so long
+/// 24-neighbour moves and sparse paths still offer nodes), up to lookahead_m from `pos`. A node is
+/// passable when the straight segment from `pos` to it keeps robot_radius_m clearance (clearance_hybrid,
+/// `field` must be of `grid`). Each passable node scores u(h) = 1 - n1(h) / n2 (n1 = path length from h to the goal, n2 = the
+/// largest n1 among the candidates), and the best u, i.e. the passable node nearest the goal along the path,
+/// is returned; *segment receives its segment index. Without a passable node the vertex after the closest
+/// segment is returned. n must be >= 1.
+Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, const DistanceField& field,
+                      double robot_radius_m, double lookahead_m, bool unknown_is_free = false, int* segment = nullptr);
+
+/// A candidate trajectory handed to the critics.
+struct TrajectoryView {
+  double v = 0.0;                ///< sampled linear speed, m/s
+  double w = 0.0;                ///< sampled yaw rate, rad/s
+  double dt = 0.1;               ///< step between poses, s (pose i is at time (i + 1) dt)
+  const Pose2* poses = nullptr;  ///< rollout poses
+  int size = 0;                  ///< number of poses
+};
+
+/// What every critic sees once per control cycle.
+struct CriticContext {
+  UnicycleState state;                 ///< current robot state
+  Point2 goal;                         ///< final goal, metres
+  Point2 heading_target;               ///< point the heading critic aims at (goal or sub-goal), metres
+  const DistanceField* field = nullptr;///< distance field of the known static map
+  const Point2* path = nullptr;        ///< global path polyline (metres) or nullptr
+  int path_size = 0;                   ///< vertices in path
+  const MovingDisc* discs = nullptr;   ///< moving obstacles or nullptr
+  int disc_count = 0;                  ///< number of discs
+  const DwaConfig* config = nullptr;   ///< planner parameters
+  const Grid* grid = nullptr;          ///< the known static map (its border counts as an obstacle)
+};
+
+/// One small critic interface (DWB): prepare once per cycle, score each candidate; a negative score
+/// rejects the candidate and reject_reason() names why.
+class TrajectoryCritic {
+ public:
+  virtual ~TrajectoryCritic() = default;
+  virtual const char* name() const = 0;                   ///< short name ("heading", ...)
+  virtual bool prepare(const CriticContext& ctx) = 0;     ///< once per cycle; false = critic inactive this cycle
+  virtual double score(const TrajectoryView& t) = 0;      ///< cost >= 0, or < 0 to reject
+  virtual const char* reject_reason() const { return name(); }  ///< reason of the last rejection
+  virtual double cost_bound() const = 0;                  ///< upper bound B of score()'s cost this cycle
+  double weight = 1.0;                                    ///< weight applied after normalisation
+};
+
+/// Heading (paper's difference(x, y)): |angle between the end pose's heading and the direction from the
+/// end point to the heading target|, radians.
+class HeadingCritic : public TrajectoryCritic {
+ public:
+  const char* name() const override { return "heading"; }
+  bool prepare(const CriticContext& ctx) override;
+  double score(const TrajectoryView& t) override;
+  double cost_bound() const override { return 3.14159265358979323846; }  ///< pi
+ private:
+  Point2 target_{};
+};
+
+/// Clearance (paper's minimum(x, y)): clearance_cap - min(clearance, clearance_cap) over the rollout, where
+/// clearance is the distance of the robot's disc to the static map (distance field, O(1) per pose), to the
+/// map border, and to every moving disc at its predicted position at that pose's time. A pose in contact
+/// rejects the candidate when the robot could not brake before it (Fox et al.'s admissibility:
+/// travelled arc <= v^2 / (2 a_v) + |v| dt); later contacts score the full cap.
+class ClearanceCritic : public TrajectoryCritic {
+ public:
+  const char* name() const override { return "clearance"; }
+  bool prepare(const CriticContext& ctx) override;
+  double score(const TrajectoryView& t) override;
+  const char* reject_reason() const override { return reason_; }
+  double cost_bound() const override { return ctx_.config ? ctx_.config->clearance_cap : 1.0; }  ///< clearance_cap
+  /// Clearance (m) of the robot disc at pose p at time t_s (negative = overlap).
+  double clearance_at(double x, double y, double t_s) const;
+ private:
+  CriticContext ctx_{};
+  std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
+  const char* reason_ = "collision";
+  bool last_static_ = true;
+};
+
+/// Velocity (paper's speed(x, y)): (1 - s) (v_max - v) / (v_max - v_min) + s |w| / w_max, s = yaw_rate_share.
+class VelocityCritic : public TrajectoryCritic {
+ public:
+  const char* name() const override { return "velocity"; }
+  bool prepare(const CriticContext& ctx) override;
+  double score(const TrajectoryView& t) override;
+  double cost_bound() const override { return 1.0; }  ///< 1
+ private:
+  DwaLimits limits_{};
+  double share_ = 0.25;
+};
+
+/// Path distance (paper's dynamic(x, y)): omega = (l1 + ... + l5) / 5, the mean distance from five
+/// equidistant rollout poses (t = T/5, 2T/5, ..., T) to the closest point of the global path polyline.
+/// prepare() drops collinear vertices and keeps only the segments that can be closest (exact pruning).
+class PathDistanceCritic : public TrajectoryCritic {
+ public:
+  const char* name() const override { return "path"; }
+  bool prepare(const CriticContext& ctx) override;
+  double score(const TrajectoryView& t) override;
+  double cost_bound() const override { return bound_; }  ///< D0 + R: robot-to-path distance + rollout reach
+ private:
+  double bound_ = 1.0;
+  std::vector<Point2> local_;   // pruned polyline pieces as segment pairs (a0, b0, a1, b1, ...)
+};
+
+/// Tally of rejected candidates for one reason.
+struct RejectTally {
+  const char* reason = "";  ///< e.g. "collision_static", "collision_moving"
+  int count = 0;            ///< candidates rejected for this reason this cycle
+};
+
+/// Output of one control cycle.
+struct DwaCommand {
+  double v = 0.0;                  ///< commanded linear speed, m/s
+  double w = 0.0;                  ///< commanded yaw rate, rad/s
+  bool feasible = false;           ///< false when every candidate was rejected (v, w then brake)
+  bool goal_reached = false;       ///< the robot is within goal_tolerance of the goal (v, w brake)
+  int candidates = 0;              ///< velocity pairs sampled
+  int scored = 0;                  ///< candidates that no critic rejected
+  double score = 0.0;              ///< g = sum_k weight_k n_k of the chosen candidate (higher is better)
+  double k2 = 0.0;                 ///< clearance weight used this cycle
+  double obstacle_distance = 0.0;  ///< w_do: robot centre to the nearest obstacle surface, m
+  Point2 heading_target{};         ///< point the heading critic aimed at, m
+  int subgoal_index = -1;          ///< path vertex ending the sub-goal's segment (-1 without a path)
+  static constexpr int kMaxReasons = 4;  ///< distinct rejection reasons kept
+  RejectTally rejections[kMaxReasons];   ///< rejection tallies (first n_reasons valid)
+  int n_reasons = 0;                     ///< valid entries in rejections
+};
+
+/// The DWA planner object: owns its critics and every buffer (nothing allocated per candidate).
+class Dwa {
+ public:
+  /// optimized = true: heading + clearance + velocity + path distance, adaptive k2, dynamic sub-goal.
+  /// optimized = false: heading + clearance + velocity with constant k2; heading to a carrot on the
+  /// path lookahead metres ahead of the closest point when a path is given, else to the goal.
+  explicit Dwa(const DwaConfig& config = DwaConfig(), bool optimized = true);
+
+  /// One control cycle. InvalidArgument for a bad config, non-finite state/goal, empty grid,
+  /// non-finite path/disc values or negative disc radius.
+  Status step(const UnicycleState& state, Point2 goal, const Grid& grid, const Point2* path, int path_size,
+              const MovingDisc* discs, int disc_count, DwaCommand* out);
+
+  const DwaConfig& config() const { return config_; }           ///< parameters
+  bool optimized() const { return optimized_; }                 ///< optimised or plain DWA
+  const DistanceField& field() const { return field_; }         ///< cached field of the last grid
+  const std::vector<Pose2>& best_trajectory() const { return best_; }  ///< rollout of the last command
+  /// Last cycle's candidates: (v, w, admissible, then per critic heading/clearance/velocity/path the
+  /// normalised score n = s / sum(s), 0 when inactive or rejected) as rows of 7 values written to `out`.
+  void candidate_table(std::vector<double>* out) const;
+  /// Adaptive k2 = (v + |w|) * w_dl / w_do clamped to [k2_min, k2_max] (paper, second enhancement).
+  static double adaptive_k2(double v, double w, double w_dl, double w_do, double k2_min, double k2_max);
+
+ private:
+  DwaConfig config_;
+  bool optimized_;
+  DistanceField field_;
+  HeadingCritic heading_;
+  ClearanceCritic clearance_;
+  VelocityCritic velocity_;
+  PathDistanceCritic path_;
+  TrajectoryCritic* critics_[4];
+  std::vector<Pose2> poses_, best_;
+  std::vector<double> raw_;    // candidates x critics raw costs
+  std::vector<double> cand_v_, cand_w_;
+  std::vector<std::uint8_t> ok_;
+  double sum_s_[4] = {0, 0, 0, 0};
+  bool active_[4] = {false, false, false, false};
+  int last_n_ = 0;
+};
+
+}  // namespace gridnav

@@ -1,0 +1,195 @@
+"""Dynamic Window Approach local planner: plain DWA and the optimised DWA of the paper.
+
+``DWAConfig`` holds every parameter (SI units, angles in radians) with the paper's values where it gives
+them; ``DWA(config, optimized=True).step(state, goal, grid, path, obstacles)`` runs one control cycle in
+C++ and returns a ``DwaCommand`` (v, w, feasible, candidates, scored, rejections, ...). See docs/dwa.md.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._validate import check_bool, check_grid, check_int, check_point, check_real
+
+
+@dataclass(frozen=True)
+class DWAConfig:
+    """Parameters of the DWA (units in brackets; paper values marked).
+
+    Attributes:
+        max_speed: maximum linear speed [m/s] (paper: not given; 0.5).
+        min_speed: minimum linear speed [m/s] (0 = no reversing).
+        max_yaw_rate: maximum |yaw rate| [rad/s] (paper: not given; 1.0).
+        max_accel: linear acceleration limit a_v [m/s^2] (paper: 0.2).
+        max_yaw_accel: yaw acceleration limit a_w [rad/s^2] (paper: "20 rad/s", read as 20 rad/s^2; see docs/dwa.md).
+        v_samples: linear speed samples across the window (20).
+        w_samples: yaw rate samples across the window (20).
+        dt: control period and rollout step [s] (paper: 0.1).
+        predict_time: rollout horizon [s] (3.0).
+        robot_radius: disc robot radius [m] (0.2).
+        goal_tolerance: the goal is reached within this distance [m] (0.3).
+        heading_weight: k1 (paper: 0.05).
+        clearance_weight: k2, constant in plain DWA (paper: 0.2).
+        velocity_weight: k3 (paper: 0.2).
+        path_weight: k4 of the five-point path-distance term (paper: 0.1).
+        k2_min, k2_max: clamp of the adaptive k2 = (v + |w|) w_dl / w_do (0.2, 1.0).
+        clearance_cap: clearance above this [m] scores as this (1.0).
+        yaw_rate_share: share of |w| / max_yaw_rate in the velocity cost (0.25).
+        lookahead: sub-goal search radius / carrot distance along the global path [m] (3.0).
+        unknown_is_free: treat unknown cells as free (False).
+    """
+
+    max_speed: float = 0.5
+    min_speed: float = 0.0
+    max_yaw_rate: float = 1.0
+    max_accel: float = 0.2
+    max_yaw_accel: float = 20.0
+    v_samples: int = 20
+    w_samples: int = 20
+    dt: float = 0.1
+    predict_time: float = 3.0
+    robot_radius: float = 0.2
+    goal_tolerance: float = 0.3
+    heading_weight: float = 0.05
+    clearance_weight: float = 0.2
+    velocity_weight: float = 0.2
+    path_weight: float = 0.1
+    k2_min: float = 0.2
+    k2_max: float = 1.0
+    clearance_cap: float = 1.0
+    yaw_rate_share: float = 0.25
+    lookahead: float = 3.0
+    unknown_is_free: bool = False
+
+    def __post_init__(self) -> None:
+        positive = {"max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "dt", "predict_time", "clearance_cap"}
+        nonneg = {"robot_radius", "goal_tolerance", "heading_weight", "clearance_weight", "velocity_weight",
+                  "path_weight", "k2_min", "k2_max", "lookahead"}
+        for f in dataclasses.fields(self):
+            val = getattr(self, f.name)
+            if f.name in ("v_samples", "w_samples"):
+                check_int(val, f.name, minimum=1, maximum=1000)
+            elif f.name == "unknown_is_free":
+                check_bool(val, f.name)
+            elif f.name in positive:
+                check_real(val, f.name, minimum=0.0, strict=True)
+            elif f.name in nonneg:
+                check_real(val, f.name, minimum=0.0)
+            elif f.name == "yaw_rate_share":
+                check_real(val, f.name, minimum=0.0, maximum=1.0)
+            else:
+                check_real(val, f.name)
+        if self.min_speed > self.max_speed:
+            raise ValueError(f"min_speed must be <= max_speed ({self.max_speed!r}), got {self.min_speed!r}")
+        if self.k2_min > self.k2_max:
+            raise ValueError(f"k2_min must be <= k2_max ({self.k2_max!r}), got {self.k2_min!r}")
+        if self.predict_time < self.dt:
+            raise ValueError(f"predict_time must be >= dt ({self.dt!r}), got {self.predict_time!r}")
+        if self.predict_time / self.dt > 10000:
+            raise ValueError(f"predict_time / dt must be <= 10000, got {self.predict_time!r} / {self.dt!r}")
+
+    def to_core(self) -> "_core.DwaConfig":
+        """The equivalent C++ configuration."""
+        c = _core.DwaConfig()
+        lim = _core.DwaLimits()
+        lim.max_speed, lim.min_speed = float(self.max_speed), float(self.min_speed)
+        lim.max_yaw_rate, lim.max_accel, lim.max_yaw_accel = (float(self.max_yaw_rate), float(self.max_accel),
+                                                              float(self.max_yaw_accel))
+        c.limits = lim
+        c.v_samples, c.w_samples = int(self.v_samples), int(self.w_samples)
+        c.dt, c.predict_time = float(self.dt), float(self.predict_time)
+        c.robot_radius, c.goal_tolerance = float(self.robot_radius), float(self.goal_tolerance)
+        w = _core.DwaWeights()
+        w.heading, w.clearance = float(self.heading_weight), float(self.clearance_weight)
+        w.velocity, w.path = float(self.velocity_weight), float(self.path_weight)
+        c.weights = w
+        c.k2_min, c.k2_max = float(self.k2_min), float(self.k2_max)
+        c.clearance_cap, c.yaw_rate_share = float(self.clearance_cap), float(self.yaw_rate_share)
+        c.lookahead, c.unknown_is_free = float(self.lookahead), bool(self.unknown_is_free)
+        if c.validate() != _core.Status.SUCCESS:  # pragma: no cover - the checks above mirror the C++ ones
+            raise ValueError(f"invalid DWAConfig: {self!r}")
+        return c
+
+
+def _as_float_array(value: Any, name: str, cols: int) -> np.ndarray:
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must be a numeric (N, {cols}) array, got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] != cols:
+        raise ValueError(f"{name} must have shape (N, {cols}), got {arr.shape}")
+    if arr.size and not np.isfinite(arr).all():
+        raise ValueError(f"{name} contains NaN or inf")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def check_path(path: Any, name: str = "path") -> Optional[np.ndarray]:
+    """None or a finite (N, 2) float64 world polyline with N >= 1."""
+    if path is None:
+        return None
+    arr = _as_float_array(path, name, 2)
+    if arr.shape[0] == 0:
+        raise ValueError(f"{name} must have at least one point, got shape {arr.shape}")
+    return arr
+
+
+def check_obstacles(obstacles: Any, name: str = "obstacles") -> Optional[np.ndarray]:
+    """None or a finite (M, 5) float64 array of discs (x, y, vx, vy, radius) with radius >= 0."""
+    if obstacles is None:
+        return None
+    arr = _as_float_array(obstacles, name, 5)
+    if arr.shape[0] and (arr[:, 4] < 0).any():
+        raise ValueError(f"{name} radius (column 4) must be >= 0, got {arr[:, 4].min()!r}")
+    return arr
+
+
+class DWA:
+    """DWA local planner (C++ core). ``optimized=True`` is the paper's optimised DWA (heading, clearance,
+    velocity, five-point path distance, adaptive k2, dynamic sub-goal); ``optimized=False`` is plain DWA
+    (heading, clearance, velocity, constant k2; heading to a carrot ``lookahead`` m along the path, or to the
+    goal without a path). One object per thread: it keeps its buffers and the grid's distance field."""
+
+    def __init__(self, config: Optional[DWAConfig] = None, optimized: bool = True):
+        if config is None:
+            config = DWAConfig()
+        if not isinstance(config, DWAConfig):
+            raise TypeError(f"config must be a gridnav.DWAConfig, got {type(config).__name__}")
+        self.config = config
+        self.optimized = check_bool(optimized, "optimized")
+        self._planner = _core.DwaPlanner(config.to_core(), self.optimized)
+
+    def step(self, state: Any, goal: Any, grid: _core.Grid, path: Any = None,
+             obstacles: Any = None) -> "_core.DwaCommand":
+        """One control cycle.
+
+        Args:
+            state: (x, y, theta, v, w) in metres, radians, m/s, rad/s.
+            goal: (x, y) metres.
+            grid: the known static map (its distance field is cached until the grid changes).
+            path: optional (N, 2) world polyline (the global path).
+            obstacles: optional (M, 5) moving discs (x, y, vx, vy, radius), metres and m/s.
+
+        Returns:
+            DwaCommand with v, w, feasible, goal_reached, candidates, scored, rejections, k2, heading_target.
+        """
+        x, y, th, v, w = check_point(state, "state", 5)
+        gx, gy = check_point(goal, "goal", 2)
+        check_grid(grid)
+        return self._planner.step(x, y, th, v, w, gx, gy, grid, check_path(path), check_obstacles(obstacles))
+
+    def best_trajectory(self) -> np.ndarray:
+        """(N, 3) poses (x, y, theta) of the rollout chosen by the last step (empty when none)."""
+        return self._planner.best_trajectory()
+
+    def candidate_table(self) -> np.ndarray:
+        """(n, 7) array of the last step's candidates: v, w, admissible (0/1), then the normalised
+        heading, clearance, velocity and path scores n = s / sum(s) (0 when inactive or rejected)."""
+        return self._planner.candidate_table()
+
+    def __repr__(self) -> str:
+        return f"DWA(optimized={self.optimized}, config={self.config!r})"
