@@ -45,7 +45,7 @@ struct MovingDisc {
 
 /// Kinematic limits of the robot (speeds and accelerations).
 struct DwaLimits {
-  double max_speed = 0.5;                      ///< m/s
+  double max_speed = 0.3;                      ///< m/s (paper: not given)
   double min_speed = 0.0;                      ///< m/s (negative allows reversing)
   double max_yaw_rate = 1.0;                   ///< rad/s, symmetric
   double max_accel = 0.2;                      ///< m/s^2 (paper: a_v = 0.2 m/s^2)
@@ -75,8 +75,8 @@ struct DwaConfig {
   DwaWeights weights;           ///< k1..k4
   double k2_min = 0.2;          ///< lower clamp of the adaptive k2 (= the paper's constant k2)
   double k2_max = 1.0;          ///< upper clamp of the adaptive k2 (bounded as w_do -> 0)
-  double clearance_cap = 1.0;   ///< metres: clearance beyond this scores as this (obstacles far away do not matter)
-  double yaw_rate_share = 0.25; ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
+  double clearance_cap = 0.3;   ///< metres: clearance beyond this scores as this (obstacles far away do not matter)
+  double yaw_rate_share = 0.0;  ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
   bool unknown_is_free = false; ///< treat unknown cells as free for clearance
   /// Success when the limits are valid and every other value is finite and in range.

@@ -23,7 +23,7 @@ class DWAConfig:
     """Parameters of the DWA (units in brackets; paper values marked).
 
     Attributes:
-        max_speed: maximum linear speed [m/s] (paper: not given; 0.5).
+        max_speed: maximum linear speed [m/s] (paper: not given; 0.3, tuned on the random maps, docs/dwa.md).
         min_speed: minimum linear speed [m/s] (0 = no reversing).
         max_yaw_rate: maximum |yaw rate| [rad/s] (paper: not given; 1.0).
         max_accel: linear acceleration limit a_v [m/s^2] (paper: 0.2).
@@ -39,13 +39,14 @@ class DWAConfig:
         velocity_weight: k3 (paper: 0.2).
         path_weight: k4 of the five-point path-distance term (paper: 0.1).
         k2_min, k2_max: clamp of the adaptive k2 = (v + |w|) w_dl / w_do (0.2, 1.0).
-        clearance_cap: clearance above this [m] scores as this (1.0).
-        yaw_rate_share: share of |w| / max_yaw_rate in the velocity cost (0.25).
+        clearance_cap: clearance above this [m] scores as this (0.3).
+        yaw_rate_share: share of |w| / max_yaw_rate in the velocity cost (0.0: any share >= 0.1 made the robot
+            stall at v = 0 in narrow passages on the random maps, docs/dwa.md).
         lookahead: sub-goal search radius / carrot distance along the global path [m] (3.0).
         unknown_is_free: treat unknown cells as free (False).
     """
 
-    max_speed: float = 0.5
+    max_speed: float = 0.3
     min_speed: float = 0.0
     max_yaw_rate: float = 1.0
     max_accel: float = 0.2
@@ -62,8 +63,8 @@ class DWAConfig:
     path_weight: float = 0.1
     k2_min: float = 0.2
     k2_max: float = 1.0
-    clearance_cap: float = 1.0
-    yaw_rate_share: float = 0.25
+    clearance_cap: float = 0.3
+    yaw_rate_share: float = 0.0
     lookahead: float = 3.0
     unknown_is_free: bool = False
 
