@@ -221,8 +221,9 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
         global_planner: object with plan(grid, start_cell, goal_cell) replacing the method's planner.
         sensor_range_m: range (m) at which new obstacles are discovered (no occlusion).
         inflation_m: the global path is planned on the grid inflated by robot_radius + inflation_m (paper: 0.2 m).
-        stuck_time_s: end with reason "stuck" when the best distance to the goal has not improved by 0.1 m
-            for this long (s).
+        stuck_time_s: end with reason "stuck" when the progress measure (distance to the current global path
+            plus the path length left from the closest point) has not improved by 0.1 m for this long (s);
+            a replan resets it.
         turn_rate_threshold: |w| (rad/s) above which a step counts as turning (for `turns`).
         record_obstacles: keep the disc states of every step (for animation).
         callback: called as callback(step, state) after every step.
@@ -280,7 +281,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     dwa = DWA(config, optimized=_METHODS[method])
     replans = 0
     infeasible = 0
-    best_d, best_t = math.hypot(gx - sx, gy - sy), 0.0
+    best_d, best_t = _remaining(path, sx, sy), 0.0
     reason, collided, success = "timeout", False, False
     n_steps = int(math.ceil(max_time_s / dt))
     r_robot = config.robot_radius
@@ -305,6 +306,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                     if new_path is not None:
                         path = new_path
                         paths.append(path)
+                        best_d, best_t = _remaining(path, state[0], state[1]), t
         # 2. Local planning.
         t1 = time.perf_counter()
         cmd = dwa.step(state, (gx, gy), known, path, discs if len(discs) else None)
@@ -332,7 +334,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
         if len(discs) and (np.hypot(discs[:, 0] - state[0], discs[:, 1] - state[1]) < discs[:, 4] + r_robot).any():
             reason, collided = "collision_moving", True
             break
-        dg = math.hypot(gx - state[0], gy - state[1])
+        dg = _remaining(path, state[0], state[1])
         if dg < best_d - 0.1:
             best_d, best_t = dg, t
         elif t - best_t > stuck_time_s:
@@ -347,6 +349,19 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                             turning, compute, paths[0], paths, replans, disc_arr, new_cells,
                             new_cells[~undiscovered] if len(new_cells) else np.zeros((0, 2), dtype=np.int64),
                             method, infeasible)
+
+
+def _remaining(path: np.ndarray, x: float, y: float) -> float:
+    """Progress measure: distance to the path's closest point plus the path length left from there."""
+    if len(path) < 2:
+        return float(math.hypot(path[-1, 0] - x, path[-1, 1] - y)) if len(path) else 0.0
+    i = _closest_segment(path, x, y)
+    a, b = path[i], path[i + 1]
+    e = b - a
+    t = float(np.clip(((x - a[0]) * e[0] + (y - a[1]) * e[1]) / max(float(e @ e), 1e-300), 0.0, 1.0))
+    p = a + t * e
+    rest = float(np.hypot(*np.diff(path[i + 1:], axis=0).T).sum()) if len(path) > i + 2 else 0.0
+    return float(math.hypot(p[0] - x, p[1] - y) + math.hypot(*(b - p)) + rest)
 
 
 def _closest_segment(path: np.ndarray, x: float, y: float) -> int:

@@ -1,0 +1,116 @@
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import gridnav
+
+
+def test_config_defaults_are_the_papers():
+    c = gridnav.DWAConfig()
+    assert (c.max_accel, c.dt, c.heading_weight, c.clearance_weight, c.velocity_weight, c.path_weight) == (
+        0.2, 0.1, 0.05, 0.2, 0.2, 0.1)
+    assert c.max_yaw_accel == 20.0
+    assert c.to_core().validate() == gridnav.Status.SUCCESS
+
+
+@pytest.mark.parametrize("field", ["max_speed", "max_accel", "dt", "robot_radius", "heading_weight", "k2_max",
+                                   "lookahead", "predict_time"])
+@pytest.mark.parametrize("value", [float("nan"), -1.0])
+def test_config_rejects_nan_and_negative_naming_field(field, value):
+    with pytest.raises(ValueError, match=field):
+        gridnav.DWAConfig(**{field: value})
+
+
+def test_config_other_errors():
+    with pytest.raises(TypeError, match="v_samples"):
+        gridnav.DWAConfig(v_samples=2.5)
+    with pytest.raises(ValueError, match="min_speed"):
+        gridnav.DWAConfig(min_speed=1.0)
+    with pytest.raises(ValueError, match="k2_min"):
+        gridnav.DWAConfig(k2_min=2.0)
+    with pytest.raises(TypeError, match="config"):
+        gridnav.DWA(config={"dt": 0.1})
+
+
+def test_step_command_fields_and_bad_input():
+    g = gridnav.Grid(np.zeros((40, 40), bool), resolution=0.5)
+    dwa = gridnav.DWA()
+    c = dwa.step((2, 2, 0, 0, 0), (15, 15), g)
+    assert c.feasible and not c.goal_reached
+    assert c.candidates == 400 and c.scored == 400 and c.rejections == {}
+    assert 0.0 <= c.v <= 0.02 + 1e-12 and abs(c.w) <= 2.0 + 1e-12
+    with pytest.raises(ValueError, match="state"):
+        dwa.step((2, 2, 0, 0), (15, 15), g)
+    with pytest.raises(ValueError, match="state"):
+        dwa.step((2, 2, float("nan"), 0, 0), (15, 15), g)
+    with pytest.raises(TypeError, match="grid"):
+        dwa.step((2, 2, 0, 0, 0), (15, 15), np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="path"):
+        dwa.step((2, 2, 0, 0, 0), (15, 15), g, path=np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="obstacles"):
+        dwa.step((2, 2, 0, 0, 0), (15, 15), g, obstacles=np.array([[1, 1, 0, 0, -0.5]]))
+    with pytest.raises(ValueError, match="obstacles"):
+        dwa.step((2, 2, 0, 0, 0), (15, 15), g, obstacles=np.array([[1, 1, 0, np.nan, 0.5]]))
+
+
+def test_collision_candidates_rejected_and_tallied():
+    occ = np.zeros((20, 20), bool)
+    occ[:, 6] = True  # wall at x in [3, 3.5) at 0.5 m cells
+    g = gridnav.Grid(occ, resolution=0.5)
+    dwa = gridnav.DWA()
+    c = dwa.step((2.55, 5.0, 0.0, 0.3, 0.0), (8.0, 5.0), g)
+    assert c.rejections.get("collision_static", 0) > 0
+    assert c.scored + sum(c.rejections.values()) == c.candidates
+    disc = np.array([[3.0, 6.2, 0.0, -1.0, 0.5]])  # contact within the braking distance
+    g2 = gridnav.Grid(np.zeros((40, 40), bool), resolution=0.5)
+    c = dwa.step((3.0, 5.0, math.pi / 2, 0.3, 0.0), (3.0, 15.0), g2, obstacles=disc)
+    assert c.rejections.get("collision_moving", 0) > 0
+
+
+def test_window_never_leaves_limits():
+    lim = gridnav.DWAConfig().to_core().limits
+    for v in np.linspace(-1, 1, 21):
+        for w in np.linspace(-3, 3, 13):
+            vmin, vmax, wmin, wmax = gridnav._core.dynamic_window(v, w, lim, 0.1)
+            assert lim.min_speed <= vmin <= vmax <= lim.max_speed
+            assert -lim.max_yaw_rate <= wmin <= wmax <= lim.max_yaw_rate
+
+
+def test_rollout_is_exact_arc():
+    p = gridnav._core.rollout(0.0, 0.0, 0.0, 1.0, 1.0, 0.1, 10)
+    assert p.shape == (10, 3)
+    np.testing.assert_allclose(p[-1], [math.sin(1.0), 1 - math.cos(1.0), 1.0], atol=1e-12)
+
+
+def test_user_arrays_not_modified():
+    g = gridnav.Grid(np.zeros((40, 40), bool), resolution=0.5)
+    path = np.array([[1.0, 1.0], [10.0, 10.0]])
+    obs = np.array([[5.0, 5.0, 0.1, 0.0, 0.3]])
+    p0, o0 = path.copy(), obs.copy()
+    gridnav.DWA().step((1, 1, 0, 0, 0), (10, 10), g, path=path, obstacles=obs)
+    np.testing.assert_array_equal(path, p0)
+    np.testing.assert_array_equal(obs, o0)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.integers(0, 10_000), st.floats(-3, 3), st.floats(0, 0.3), st.floats(-1, 1))
+def test_property_chosen_command_is_admissible(seed, theta, v, w):
+    rng = np.random.default_rng(seed)
+    occ = rng.random((20, 20)) < 0.2
+    g = gridnav.Grid(occ, resolution=1.0)
+    free = np.argwhere(~occ)
+    y, x = free[rng.integers(len(free))]
+    dwa = gridnav.DWA(optimized=bool(seed % 2))
+    c = dwa.step((x + 0.5, y + 0.5, theta, v, w), (18.5, 1.5), g)
+    lim = dwa.config
+    assert lim.min_speed <= c.v <= lim.max_speed and abs(c.w) <= lim.max_yaw_rate
+    assert abs(c.v - v) <= lim.max_accel * lim.dt + 1e-9 or c.v in (lim.min_speed, lim.max_speed)
+    t = dwa.candidate_table()
+    assert t.shape == (400, 7)
+    assert int(t[:, 2].sum()) == c.scored
+    if c.feasible and not c.goal_reached:
+        best = dwa.best_trajectory()
+        clear = [gridnav._core.clearance_exact(g, px, py, 2.0) for px, py, _ in best[:5]]
+        assert min(clear) >= lim.robot_radius - 1e-9
