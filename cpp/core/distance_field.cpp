@@ -170,7 +170,8 @@ double clearance_hybrid(const Grid& grid, const DistanceField& field, Point2 p, 
   const Point2 q = grid.world_to_cell_continuous(p);
   if (!(q.x >= 0.0 && q.y >= 0.0 && q.x < grid.width() && q.y < grid.height())) return 0.0;
   const int ix = static_cast<int>(q.x), iy = static_cast<int>(q.y);
-  const double off = std::hypot(q.x - ix - 0.5, q.y - iy - 0.5) * res;
+  const double ox = q.x - ix - 0.5, oy = q.y - iy - 0.5;
+  const double off = std::sqrt(ox * ox + oy * oy) * res;
   const double lb = field.at(ix, iy) - off - 0.7071067811865476 * res;
   if (lb >= exact_below_m) {
     const double border = std::min(std::min(q.x, grid.width() - q.x), std::min(q.y, grid.height() - q.y)) * res;

@@ -81,7 +81,7 @@ void rollout(const UnicycleState& s, double v, double w, double dt, int steps, P
     c = c1;
     sn = s1;
     th += dth;
-    out[k] = Pose2{x, y, wrap_angle(th)};
+    out[k] = Pose2{x, y, th};  // unwrapped: critics wrap differences
   }
 }
 
@@ -106,15 +106,19 @@ double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg) {
 
 namespace {
 bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, double radius, bool unknown_is_free) {
-  const double len = std::hypot(b.x - a.x, b.y - a.y);
-  const double step = 0.25 * f.resolution();
-  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-  for (int i = 0; i <= n; ++i) {
-    const double t = static_cast<double>(i) / n;
-    if (clearance_hybrid(g, f, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, radius + f.resolution(), unknown_is_free) < radius)
-      return false;
+  // Sphere tracing: clearance is 1-Lipschitz, so the next point that could be closer than `radius` is at
+  // least (clearance - radius) further; never step more than a quarter cell beyond that bound.
+  const double len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+  const double min_step = 0.25 * f.resolution();
+  double s = 0.0;
+  while (true) {
+    const double t = len > 0.0 ? std::min(s, len) / len : 0.0;
+    const double cl = clearance_hybrid(g, f, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, radius + f.resolution(),
+                                       unknown_is_free);
+    if (cl < radius) return false;
+    if (s >= len) return true;
+    s += std::max(min_step, cl - radius - 0.25 * f.resolution());
   }
-  return true;
 }
 }  // namespace
 
@@ -137,31 +141,46 @@ Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, c
   // projection of pos on the closest segment
   const Point2 a = path[seg], b = path[seg + 1];
   const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
-  double t0 = l2 > 0.0 ? clampd(((pos.x - a.x) * ex + (pos.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  const double t0 = l2 > 0.0 ? clampd(((pos.x - a.x) * ex + (pos.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  // 1. Forward: the last path point (segment i_end, offset s_end) before the path leaves the lookahead.
+  int i_end = seg;
+  double s_end = t0 * std::sqrt(l2);
   double arc = 0.0;
-  for (int i = seg; i + 1 < n; ++i) {
+  bool beyond = false;
+  for (int i = seg; i + 1 < n && !beyond; ++i) {
     const Point2 p0 = path[i], p1 = path[i + 1];
     const double len = std::hypot(p1.x - p0.x, p1.y - p0.y);
     const double s_start = (i == seg) ? t0 * len : 0.0;
-    bool beyond = false;
     for (double s = s_start + step;; s += step) {
-      const bool at_end = s >= len;
-      const double ss = at_end ? len : s;
+      const double ss = s >= len ? len : s;
       const double f = len > 0.0 ? ss / len : 1.0;
-      const Point2 h{p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)};
-      if (std::hypot(h.x - pos.x, h.y - pos.y) > lookahead_m) {
+      if (std::hypot(p0.x + f * (p1.x - p0.x) - pos.x, p0.y + f * (p1.y - p0.y) - pos.y) > lookahead_m) {
         beyond = true;
         break;
       }
+      i_end = i;
+      s_end = ss;
+      if (s >= len) break;
+    }
+    arc += len - s_start;
+    if (arc > 4.0 * lookahead_m) break;
+  }
+  // 2. Backward: the first passable point from the far end maximises u (the farthest along the path).
+  for (int i = i_end; i >= seg && !found; --i) {
+    const Point2 p0 = path[i], p1 = path[i + 1];
+    const double len = std::hypot(p1.x - p0.x, p1.y - p0.y);
+    const double s_lo = (i == seg) ? t0 * len : 0.0;
+    for (double s = (i == i_end ? s_end : len); s > s_lo; s -= step) {
+      const double f = len > 0.0 ? s / len : 1.0;
+      const Point2 h{p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)};
+      if (std::hypot(h.x - pos.x, h.y - pos.y) > lookahead_m) continue;
       if (segment_clear(pos, h, grid, field, need, unknown_is_free)) {
         best = h;
         best_seg = i;
         found = true;
+        break;
       }
-      if (at_end) break;
     }
-    arc += len - s_start;
-    if (beyond || arc > 4.0 * lookahead_m) break;
   }
   (void)found;
   if (segment) *segment = best_seg;
@@ -183,6 +202,10 @@ double HeadingCritic::score(const TrajectoryView& t) {
 
 bool ClearanceCritic::prepare(const CriticContext& ctx) {
   ctx_ = ctx;
+  axis_aligned_ = ctx.grid->origin_yaw() == 0.0;
+  ox_ = ctx.grid->origin().x;
+  oy_ = ctx.grid->origin().y;
+  inv_res_ = 1.0 / ctx.grid->resolution();
   near_.clear();
   const DwaConfig& c = *ctx.config;
   const double reach = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time +
@@ -199,10 +222,32 @@ double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
   const DwaConfig& c = *ctx_.config;
   const Grid& g = *ctx_.grid;
   const double res = g.resolution();
-  const Point2 q = g.world_to_cell_continuous({x, y});
-  (void)res;
-  (void)q;
-  double best = clearance_hybrid(g, *ctx_.field, {x, y}, c.robot_radius + res, c.unknown_is_free) - c.robot_radius;
+  double qx, qy;
+  if (axis_aligned_) {
+    qx = (x - ox_) * inv_res_;
+    qy = (y - oy_) * inv_res_;
+  } else {
+    const Point2 q = g.world_to_cell_continuous({x, y});
+    qx = q.x;
+    qy = q.y;
+  }
+  double best;
+  if (!(qx >= 0.0 && qy >= 0.0 && qx < g.width() && qy < g.height())) {
+    best = -c.robot_radius;  // outside the map counts as blocked
+  } else {
+    const int ix = static_cast<int>(qx), iy = static_cast<int>(qy);
+    const double fx = qx - ix - 0.5, fy = qy - iy - 0.5;
+    // Rigorous lower bound of the clearance from the cell's centre distance (exact where it matters).
+    const double lb = ctx_.field->at(ix, iy) - (std::sqrt(fx * fx + fy * fy) + 0.7071067811865476) * res;
+    double st;
+    if (lb >= c.robot_radius + res) {
+      const double border = std::min(std::min(qx, g.width() - qx), std::min(qy, g.height() - qy)) * res;
+      st = std::min(lb, border);  // conservative by < 1.3 cells, only where the robot is >= 1 cell clear
+    } else {
+      st = clearance_exact(g, {x, y}, c.robot_radius + res, c.unknown_is_free);  // collision decisions are exact
+    }
+    best = st - c.robot_radius;
+  }
   const_cast<ClearanceCritic*>(this)->last_static_ = true;
   for (const MovingDisc& d : near_) {
     const double dx = d.x + d.vx * t_s - x, dy = d.y + d.vy * t_s - y;
@@ -267,23 +312,27 @@ bool PathDistanceCritic::prepare(const CriticContext& ctx) {
   const double d0 = distance_to_polyline(pos, ctx.path, ctx.path_size);
   const double lim2 = (d0 + 2.0 * R + 1e-9) * (d0 + 2.0 * R + 1e-9);
   bound_ = d0 + R + 1e-9;
-  // Walk the path merging collinear runs (same direction) into one segment.
-  Point2 a = ctx.path[0];
-  for (int i = 1; i < ctx.path_size; ++i) {
-    const Point2 b = ctx.path[i];
-    const bool last = i + 1 == ctx.path_size;
-    if (!last) {
-      const Point2 n = ctx.path[i + 1];
-      const double cr = (b.x - a.x) * (n.y - b.y) - (b.y - a.y) * (n.x - b.x);
-      const double dt = (b.x - a.x) * (n.x - b.x) + (b.y - a.y) * (n.y - b.y);
-      const double scale = std::hypot(b.x - a.x, b.y - a.y) * std::hypot(n.x - b.x, n.y - b.y);
-      if (std::fabs(cr) <= 1e-9 * (scale + 1e-300) && dt > 0.0) continue;  // b is inside a straight run
+  // Walk the path merging runs whose interior vertices lie within kPathTolerance of the chord (straight
+  // and nearly straight runs become one segment; distances change by at most 1 mm).
+  constexpr double kPathTolerance = 1e-3;
+  int ia = 0;
+  int ib = 1;
+  while (ib < ctx.path_size) {
+    int end = ib;
+    while (end + 1 < ctx.path_size) {
+      const Point2 a = ctx.path[ia], n = ctx.path[end + 1];
+      bool ok = true;
+      for (int k = ia + 1; k <= end && ok; ++k) ok = seg_dist2(ctx.path[k].x, ctx.path[k].y, a, n) <= kPathTolerance * kPathTolerance;
+      if (!ok) break;
+      ++end;
     }
+    const Point2 a = ctx.path[ia], b = ctx.path[end];
     if (seg_dist2(pos.x, pos.y, a, b) <= lim2) {
       local_.push_back(a);
       local_.push_back(b);
     }
-    a = b;
+    ia = end;
+    ib = end + 1;
   }
   if (local_.empty()) return false;
   return true;

@@ -101,7 +101,8 @@ inline double window_sample(double lo, double hi, int i, int n) {
   return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
 }
 
-/// Pure rollout with exact arc integration at constant (v, w): writes the poses at t = dt, 2 dt, ..., steps dt.
+/// Pure rollout with exact arc integration at constant (v, w): writes the poses at t = dt, 2 dt, ..., steps dt
+/// (theta is not wrapped: theta_k = theta_0 + w k dt).
 void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out);
 
 /// Distance (m) from p to the polyline path[0..n) (n >= 1); also its closest segment index if seg != nullptr.
@@ -182,6 +183,8 @@ class ClearanceCritic : public TrajectoryCritic {
   double clearance_at(double x, double y, double t_s) const;
  private:
   CriticContext ctx_{};
+  bool axis_aligned_ = true;
+  double ox_ = 0.0, oy_ = 0.0, inv_res_ = 1.0;
   std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
   const char* reason_ = "collision";
   bool last_static_ = true;

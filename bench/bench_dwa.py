@@ -1,0 +1,162 @@
+"""DWA step benchmark (issue 4): one step() with 400 samples (20 x 20), 3 s horizon at dt = 0.1 (30 rollout
+steps), 20 m x 20 m map at 0.05 m (400 x 400 cells), 10 moving obstacles, a global path.
+
+Compares gridnav.DWA.step (C++ via the Python binding, optimised and plain) with a faithful minimal
+re-implementation of PythonRobotics' DWA per-candidate loop (dynamic_window_approach.py:
+calc_control_and_trajectory -> predict_trajectory / calc_to_goal_cost / calc_obstacle_cost) in pure
+Python + numpy, labelled as such (the PythonRobotics package itself is not installable here). Its obstacle
+list is the boundary cells of the static obstacles plus the 10 disc centres.
+
+    .venv/bin/python bench/bench_dwa.py [--steps 300] [--write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import platform
+import re
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+import gridnav
+
+
+def make_scene(seed: int = 0):
+    rng = np.random.default_rng(seed)
+    occ = np.zeros((400, 400), bool)
+    for _ in range(40):  # random rectangles, ~10% of the area
+        x, y = rng.integers(0, 380, 2)
+        w, h = rng.integers(10, 30, 2)
+        occ[y:y + h, x:x + w] = True
+    occ[180:220, 20:60] = False  # free area around the robot
+    grid = gridnav.Grid(occ, resolution=0.05)
+    discs = np.column_stack([rng.uniform(2, 18, 10), rng.uniform(2, 18, 10), rng.uniform(-0.3, 0.3, 10),
+                             rng.uniform(-0.3, 0.3, 10), np.full(10, 0.3)])
+    path = np.column_stack([np.linspace(2.0, 18.0, 321), 10.0 + 2.0 * np.sin(np.linspace(0, 3, 321))])
+    return grid, occ, discs, path
+
+
+# ---- minimal re-implementation of PythonRobotics' DWA loop (NOT gridnav code) -------------------------
+def _motion(x, u, dt):
+    x[2] += u[1] * dt
+    x[0] += u[0] * math.cos(x[2]) * dt
+    x[1] += u[0] * math.sin(x[2]) * dt
+    x[3] = u[0]
+    x[4] = u[1]
+    return x
+
+
+def _predict_trajectory(x_init, v, y, predict_time, dt):
+    x = np.array(x_init)
+    trajectory = np.array(x)
+    time_ = 0.0
+    while time_ <= predict_time:
+        x = _motion(x, [v, y], dt)
+        trajectory = np.vstack((trajectory, x))
+        time_ += dt
+    return trajectory
+
+
+def _to_goal_cost(trajectory, goal):
+    dx = goal[0] - trajectory[-1, 0]
+    dy = goal[1] - trajectory[-1, 1]
+    error_angle = math.atan2(dy, dx)
+    cost_angle = error_angle - trajectory[-1, 2]
+    return abs(math.atan2(math.sin(cost_angle), math.cos(cost_angle)))
+
+
+def _obstacle_cost(trajectory, ob, robot_radius):
+    ox = ob[:, 0]
+    oy = ob[:, 1]
+    dx = trajectory[:, 0] - ox[:, None]
+    dy = trajectory[:, 1] - oy[:, None]
+    r = np.hypot(dx, dy)
+    if np.array(r <= robot_radius).any():
+        return float("Inf")
+    return 1.0 / np.min(r)
+
+
+def pythonrobotics_step(x, goal, ob, cfg: gridnav.DWAConfig):
+    vmin = max(cfg.min_speed, x[3] - cfg.max_accel * cfg.dt)
+    vmax = min(cfg.max_speed, x[3] + cfg.max_accel * cfg.dt)
+    wmin = max(-cfg.max_yaw_rate, x[4] - cfg.max_yaw_accel * cfg.dt)
+    wmax = min(cfg.max_yaw_rate, x[4] + cfg.max_yaw_accel * cfg.dt)
+    best = (float("inf"), 0.0, 0.0)
+    for v in np.linspace(vmin, vmax, cfg.v_samples):
+        for y in np.linspace(wmin, wmax, cfg.w_samples):
+            traj = _predict_trajectory(x, v, y, cfg.predict_time - cfg.dt, cfg.dt)  # 30 poses + start
+            cost = 0.15 * _to_goal_cost(traj, goal) + 1.0 * (cfg.max_speed - traj[-1, 3]) + \
+                1.0 * _obstacle_cost(traj, ob, cfg.robot_radius)
+            if cost < best[0]:
+                best = (cost, v, y)
+    return best
+
+
+def boundary_points(grid, occ):
+    pad = np.pad(occ, 1, constant_values=False)
+    inner = pad[:-2, 1:-1] & pad[2:, 1:-1] & pad[1:-1, :-2] & pad[1:-1, 2:]
+    ys, xs = np.nonzero(occ & ~inner)
+    return np.column_stack([(xs + 0.5) * grid.resolution, (ys + 0.5) * grid.resolution])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--pr-steps", type=int, default=3)
+    ap.add_argument("--write", action="store_true", help="write the DWA step section of bench/RESULTS.md")
+    a = ap.parse_args()
+    grid, occ, discs, path = make_scene()
+    cfg = gridnav.DWAConfig()
+    assert cfg.v_samples * cfg.w_samples == 400 and round(cfg.predict_time / cfg.dt) == 30
+    goal = (18.0, 10.0)
+    rng = np.random.default_rng(1)
+    states = [(2.0 + rng.uniform(0, 0.5), 10.0 + rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5),
+               rng.uniform(0.05, 0.25), rng.uniform(-0.5, 0.5)) for _ in range(a.steps)]
+    rows = []
+    for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
+        dwa = gridnav.DWA(cfg, optimized=opt)
+        dwa.step(states[0], goal, grid, path, discs)  # builds the distance field once per map
+        ts = []
+        for s in states:
+            t0 = time.perf_counter()
+            dwa.step(s, goal, grid, path, discs)
+            ts.append(time.perf_counter() - t0)
+        rows.append((name, statistics.median(ts) * 1e3, len(ts)))
+    ob = np.vstack([boundary_points(grid, occ), discs[:, :2]])
+    ts = []
+    for s in states[: a.pr_steps]:
+        t0 = time.perf_counter()
+        pythonrobotics_step(np.array(s, dtype=float), goal, ob, cfg)
+        ts.append(time.perf_counter() - t0)
+    rows.append((f"PythonRobotics DWA loop, re-implemented (numpy, {len(ob)} obstacle points)",
+                 statistics.median(ts) * 1e3, len(ts)))
+    base = rows[0][1]
+    lines = ["| implementation | median ms / step | steps timed | ratio to gridnav optimised |", "|---|---|---|---|"]
+    for name, ms, n in rows:
+        lines.append(f"| {name} | {ms:.3f} | {n} | {ms / base:.1f}x |")
+    table = "\n".join(lines)
+    print(table)
+    if a.write:
+        section = (
+            "## DWA step\n\n"
+            "One `DWA.step()` (Python call into C++, includes argument checks and conversion) with 400 samples "
+            "(20 x 20), 3 s horizon at dt = 0.1 (30 steps), 20 m x 20 m map at 0.05 m (400 x 400 cells, ~10% "
+            "blocked by random rectangles), 10 moving discs, a 321-point global path. The distance field is "
+            f"built once per map (not timed). Machine: {platform.machine()}, Python {platform.python_version()}; "
+            "2 shared cores, numbers are noisy.\n\n"
+            f"{table}\n\nCommand: `.venv/bin/python bench/bench_dwa.py --write` (target: median <= 0.25 ms).\n")
+        p = Path(__file__).with_name("RESULTS.md")
+        text = p.read_text() if p.exists() else "# Benchmark results\n"
+        if "## DWA step" in text:
+            text = re.sub(r"## DWA step\n.*?(?=\n## |\Z)", section.rstrip("\n") + "\n", text, flags=re.S)
+        else:
+            text = text.rstrip("\n") + "\n\n" + section
+        p.write_text(text)
+
+
+if __name__ == "__main__":
+    main()
