@@ -168,8 +168,10 @@ class HeadingCritic : public TrajectoryCritic {
 };
 
 /// Clearance (paper's minimum(x, y)): clearance_cap - min(clearance, clearance_cap) over the rollout, where
-/// clearance is the distance of the robot's disc to the static map (distance field, O(1) per pose), to the
-/// map border, and to every moving disc at its predicted position at that pose's time. A pose in contact
+/// clearance is the distance of the robot's disc to the static map, the map border, and every moving disc at
+/// its predicted position at that pose's time. Static clearance is O(1) per pose: the distance field's
+/// rigorous lower bound where the robot is at least a cell clear, clearance_exact (cells within radius + 1
+/// cell) otherwise, so collision decisions are exact. A pose in contact
 /// rejects the candidate when the robot could not brake before it (Fox et al.'s admissibility:
 /// travelled arc <= v^2 / (2 a_v) + |v| dt); later contacts score the full cap.
 class ClearanceCritic : public TrajectoryCritic {
