@@ -74,7 +74,7 @@ struct DwaConfig {
   double goal_tolerance = 0.3;  ///< metres: goal reached when the centre is this close
   DwaWeights weights;           ///< k1..k4
   double k2_min = 0.2;          ///< lower clamp of the adaptive k2 (= the paper's constant k2)
-  double k2_max = 1.0;          ///< upper clamp of the adaptive k2 (bounded as w_do -> 0)
+  double k2_max = 0.3;          ///< upper clamp of the adaptive k2 (bounded as w_do -> 0; 1.0 stalled, docs/dwa.md)
   double clearance_cap = 0.3;   ///< metres: clearance beyond this scores as this (obstacles far away do not matter)
   double yaw_rate_share = 0.0;  ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path

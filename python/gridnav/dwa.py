@@ -38,7 +38,7 @@ class DWAConfig:
         clearance_weight: k2, constant in plain DWA (paper: 0.2).
         velocity_weight: k3 (paper: 0.2).
         path_weight: k4 of the five-point path-distance term (paper: 0.1).
-        k2_min, k2_max: clamp of the adaptive k2 = (v + |w|) w_dl / w_do (0.2, 1.0).
+        k2_min, k2_max: clamp of the adaptive k2 = (v + |w|) w_dl / w_do (0.2, 0.3; docs/dwa.md).
         clearance_cap: clearance above this [m] scores as this (0.3).
         yaw_rate_share: share of |w| / max_yaw_rate in the velocity cost (0.0: any share >= 0.1 made the robot
             stall at v = 0 in narrow passages on the random maps, docs/dwa.md).
@@ -62,7 +62,7 @@ class DWAConfig:
     velocity_weight: float = 0.2
     path_weight: float = 0.1
     k2_min: float = 0.2
-    k2_max: float = 1.0
+    k2_max: float = 0.3
     clearance_cap: float = 0.3
     yaw_rate_share: float = 0.0
     lookahead: float = 3.0

@@ -71,8 +71,10 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     ap.add_argument("--maps", type=int, default=50)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--k2-max", type=float, default=None, help="override DWAConfig.k2_max")
     a = ap.parse_args(argv)
-    print(json.dumps(run(a.maps, n_obstacles=a.obstacles, seed=a.seed), indent=1))
+    cfg = DWAConfig() if a.k2_max is None else DWAConfig(k2_max=a.k2_max)
+    print(json.dumps(run(a.maps, n_obstacles=a.obstacles, seed=a.seed, config=cfg), indent=1))
 
 
 if __name__ == "__main__":
