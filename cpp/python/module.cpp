@@ -15,4 +15,6 @@ PYBIND11_MODULE(_core, m) {
 #else
   m.attr("HAS_OCTOMAP") = false;
 #endif
+  gridnav_py::bind_distance_field(m);
+  gridnav_py::bind_dwa(m);
 }

@@ -12,6 +12,8 @@ from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, dete
 from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
 from .octomap import load_octomap
+from .dwa import DWA, DWAConfig
+from .simulate import SimulationResult, simulate
 
 __version__ = "0.1.0"
 
@@ -24,11 +26,14 @@ __all__ = [
     "DEFAULT_CONCAVE_SHAPES",
     "ImprovedAStar",
     "detect_concave",
+    "DWA",
+    "DWAConfig",
     "Grid",
     "HHO",
     "PathMetrics",
     "PlanResult",
     "Scenario",
+    "SimulationResult",
     "Status",
     "load_image_map",
     "load_map",
@@ -39,4 +44,5 @@ __all__ = [
     "save_map",
     "load_scenarios",
     "path_metrics",
+    "simulate",
 ]
