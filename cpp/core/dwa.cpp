@@ -240,11 +240,14 @@ double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
     // Rigorous lower bound of the clearance from the cell's centre distance (exact where it matters).
     const double lb = ctx_.field->at(ix, iy) - (std::sqrt(fx * fx + fy * fy) + 0.7071067811865476) * res;
     double st;
-    if (lb >= c.robot_radius + res) {
+    // Only clearances below clearance_cap change the score (score = cap - min(clearance, cap)) and only
+    // those below 0 reject, so the exact scan is needed only within robot_radius + cap of an obstacle.
+    const double exact_within = c.robot_radius + c.clearance_cap;
+    if (lb >= exact_within) {
       const double border = std::min(std::min(qx, g.width() - qx), std::min(qy, g.height() - qy)) * res;
-      st = std::min(lb, border);  // conservative by < 1.3 cells, only where the robot is >= 1 cell clear
+      st = std::min(lb, border);  // the obstacle is farther than exact_within; the border is exact
     } else {
-      st = clearance_exact(g, {x, y}, c.robot_radius + res, c.unknown_is_free);  // collision decisions are exact
+      st = clearance_exact(g, {x, y}, exact_within, c.unknown_is_free);  // collision decisions are exact
     }
     best = st - c.robot_radius;
   }

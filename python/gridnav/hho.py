@@ -10,6 +10,15 @@ from . import _core
 from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
 
 
+#: The HHO set-up of gridnav's experiments (`gridnav reproduce`, ``simulate(method="hho")``): the paper's
+#: 50 hawks and 200 iterations, with the path encoding chosen by the tuning study of docs/hho.md on maps
+#: disjoint from the report's (10 waypoints as offsets from the start-goal line, hawks initialised within
+#: +-3 cells of it, a penalty of 20 per cell of segment inside obstacles). The constructor's own defaults
+#: stay the textbook encoding.
+TUNED_PARAMS = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "offsets", "init": "line",
+                "init_spread": 3.0, "length_penalty": 20.0}
+
+
 class HHO:
     """Harris Hawks Optimization path planner.
 

@@ -9,7 +9,7 @@ Design: an experiment is an :class:`Experiment` with three plain functions:
 
 :func:`registry` lists the registered experiments; :func:`run` executes every work item of every
 experiment over a process pool (``jobs=1`` runs in-process) with a progress bar, then reduces and
-writes the report. Slots for experiments that need code from other branches are at the end of the file.
+writes the report.
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+
+from .hho import TUNED_PARAMS
 
 # ---------------------------------------------------------------------------------------------------
 # Framework
@@ -213,13 +215,14 @@ def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
 def registry() -> List[Experiment]:
     """The registered experiments, in report order. See the slots at the end of this module."""
     return [
-        Experiment("dwa_static", "Optimised-DWA paper: static 20 m x 20 m map", _static_items, _static_run,
-                   _static_reduce),
-        Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", _density_items,
-                   _density_run, _density_reduce),
         Experiment("improved_astar", "Improved-A* paper: 35 x 35 grids at 10 % and 20 % obstacles", _ia_items,
                    _ia_run, _ia_reduce),
-        # TODO(lead, after merging issue 4): Experiment("dwa_dynamic", ..., see slot_dwa_dynamic()).
+        Experiment("dwa_static", "Optimised-DWA paper: static 20 m x 20 m map", _static_items, _static_run,
+                   _static_reduce),
+        Experiment("dwa_dynamic", "Optimised-DWA paper: dynamic scenes", _dynamic_items, _dynamic_run,
+                   _dynamic_reduce),
+        Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", _density_items,
+                   _density_run, _density_reduce),
     ]
 
 
@@ -227,8 +230,7 @@ def registry() -> List[Experiment]:
 # Planners used by the experiments
 # ---------------------------------------------------------------------------------------------------
 
-HHO_PARAMS: Dict[str, Any] = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "offsets", "init": "line",
-                              "init_spread": 3.0, "length_penalty": 20.0}
+HHO_PARAMS: Dict[str, Any] = dict(TUNED_PARAMS)
 """The paper's HHO set-up (50 hawks, 200 iterations; beta1 = beta2 = 2 are the HHO defaults we use); the encoding
 (K = 10 offsets from the start-goal line, initialised within +-3 cells of it, plus a penalty of 20 per cell of
 segment inside obstacles) was chosen by the tuning sweep of docs/hho.md on maps disjoint from the report's."""
@@ -247,8 +249,10 @@ IMPROVED_ASTAR_LABEL = "Improved A* (alone)"
 
 # Methods of the static and density tables. After issue 4 is merged, add "optimized-dwa" and "dwa"
 # (they go through _simulate_row, which calls gridnav.simulate).
-STATIC_METHODS: Tuple[str, ...] = ("hho", "improved-astar")
-DENSITY_METHODS: Tuple[str, ...] = ("hho", "improved-astar")
+STATIC_METHODS: Tuple[str, ...] = ("hho", "optimized-dwa", "dwa", "improved-astar")
+DENSITY_METHODS: Tuple[str, ...] = ("hho", "optimized-dwa", "dwa", "improved-astar")
+#: Methods whose runs depend on the seed on the static map (DWA without moving obstacles is deterministic).
+SEEDED_STATIC = ("hho",)
 
 
 def _plan_row(method: str, grid, start, goal, seed: int, resolution: float) -> Dict[str, Any]:
@@ -272,7 +276,9 @@ def _plan_row(method: str, grid, start, goal, seed: int, resolution: float) -> D
 
 def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
                   obstacles=None, new_obstacles=None) -> Dict[str, Any]:
-    """SLOT (issue 4): a DWA run through gridnav.simulate; not reachable until the methods lists include it."""
+    """One global + local run through gridnav.simulate, as a row. search_nodes = the initial global plan's
+    expansions; path_nodes = vertices of that global path; turns = turning episodes of the driven trajectory
+    (|w| > 0.1 rad/s); length = driven length; time = wall-clock compute (global planning + every DWA step)."""
     import gridnav
 
     sx, sy = (start[0] + 0.5) * resolution, (start[1] + 0.5) * resolution
@@ -281,9 +287,10 @@ def _simulate_row(method: str, grid, start, goal, seed: int, resolution: float,
     r = gridnav.simulate(grid, start=(sx, sy, theta), goal=(gx, gy), method=method, obstacles=obstacles,
                          new_obstacles=new_obstacles, seed=seed)
     return {"method": method, "seed": seed, "success": bool(r.success), "collided": bool(r.collided),
-            "search_nodes": float("nan"), "length_m": float(r.length_m), "turns": int(r.turns),
-            "path_nodes": len(r.trajectory), "time_s": float(r.compute_time_s),
-            "path": (np.asarray(r.trajectory)[:, :2] / resolution - 0.5).tolist()}
+            "reason": r.reason, "search_nodes": int(r.global_expansions), "length_m": float(r.length_m),
+            "turns": int(r.turns), "path_nodes": len(r.global_path), "time_s": float(r.compute_time_s),
+            "replans": int(r.replans), "sim_time_s": float(r.time_s),
+            "path": (np.asarray(r.trajectory)[::5, :2] / resolution - 0.5).tolist()}
 
 
 METHOD_LABELS = {"hho": f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)", "improved-astar": IMPROVED_ASTAR_LABEL,
@@ -312,7 +319,7 @@ def _static_items(quick: bool) -> List[Any]:
     seeds = range(5 if quick else 30)
     items = []
     for m in STATIC_METHODS:
-        for s in (seeds if m in ("hho", "optimized-dwa", "dwa") else [0]):
+        for s in (seeds if m in SEEDED_STATIC else [0]):
             items.append({"method": m, "seed": int(s)})
     return items
 
@@ -343,23 +350,38 @@ def _static_reduce(items, results, out: Path, quick: bool) -> Section:
     cols = ["algorithm", "runs", "success_pct", "search_nodes", "length_m", "turns", "path_nodes", "time_s"]
     hho = next((r for r in rows if r["algorithm"] == METHOD_LABELS["hho"]), None)
     ast = next((r for r in rows if r["algorithm"] == IMPROVED_ASTAR_LABEL), None)
+    odwa = next((r for r in rows if r["algorithm"] == METHOD_LABELS["optimized-dwa"]), None)
+    pdwa = next((r for r in rows if r["algorithm"] == METHOD_LABELS["dwa"]), None)
     straight = math.hypot(GOAL_CELL[0] - START_CELL[0], GOAL_CELL[1] - START_CELL[1])
     para = []
+    if hho and odwa:
+        def cmp(key: str, better: str = "lower") -> str:
+            a, b = odwa[key], hho[key]
+            if not (np.isfinite(a) and np.isfinite(b)):
+                return "n/a"
+            holds = a < b if better == "lower" else a > b
+            return f"{_fmt(a)} vs {_fmt(b)}: {'holds' if holds else 'does not hold'}"
+        para.append(
+            f"The paper's claims for optimised DWA against HHO on the static map: shorter path "
+            f"({cmp('length_m')}; paper 28.1 vs 36.3 m), fewer turns ({cmp('turns')}; paper 7 vs 17), fewer search "
+            f"nodes ({cmp('search_nodes')}; paper 39 vs 57), fewer path nodes ({cmp('path_nodes')}; paper 21 vs 32), "
+            f"less time ({cmp('time_s')}; paper 1.92 vs 3.25 s). Optimised DWA reached the goal "
+            f"{'without' if odwa['success_pct'] == 100 else 'NOT without'} collision; plain DWA "
+            f"{_fmt(pdwa['length_m']) if pdwa else 'n/a'} m with {_fmt(pdwa['turns']) if pdwa else 'n/a'} turns. "
+            f"Definitions differ by method and are not the paper's (it does not define them): for the DWA rows "
+            f"search nodes are the global planner's expansions (improved A* for optimised DWA, classic A* for DWA), "
+            f"path nodes the vertices of that global path, turns the turning episodes of the driven trajectory "
+            f"(|w| > 0.1 rad/s), length the driven length and time the wall-clock compute of global planning plus "
+            f"every DWA step of the run; for HHO search nodes are fitness "
+            f"evaluations (at least hawks x iterations = {HHO_PARAMS['hawks'] * HHO_PARAMS['iterations']}), path nodes "
+            f"the polyline's vertices (K + 2 = {HHO_PARAMS['waypoints'] + 2}) and turns its vertices where the heading "
+            f"changes (at most K + 1 segments). The paper's 57 search nodes cannot be an evaluation count of a "
+            f"50-hawk, 200-iteration HHO and its 17 turns / 32 path nodes imply an encoding finer than it describes.")
     if hho and ast:
         para.append(
             f"HHO found a collision-free path in {hho['success_pct']:.0f} % of {hho['runs']} seeded runs, "
-            f"{hho['length_m']:.1f} m on average (paper's HHO: 36.3 m); the {IMPROVED_ASTAR_LABEL} path is "
-            f"{ast['length_m']:.1f} m (straight line {straight:.1f} m). The paper's claim that HHO's path is "
-            f"longer {'holds' if hho['length_m'] > ast['length_m'] else 'does not hold'} against A* here "
-            f"({hho['length_m'] - ast['length_m']:+.1f} m; the paper: +8.2 m against optimised DWA). "
-            f"HHO has {hho['turns']:.1f} turns and {hho['path_nodes']:.0f} path nodes because a hawk encodes "
-            f"K = {HHO_PARAMS['waypoints']} waypoints (a K-segment polyline has at most K turns): the paper's "
-            f"17 turns / 32 nodes imply a much finer encoding it does not describe. 'Search nodes' is the number "
-            f"of fitness evaluations for HHO ({hho['search_nodes']:.0f}, at least hawks x iterations = "
-            f"{HHO_PARAMS['hawks'] * HHO_PARAMS['iterations']}) and node expansions for A*; the paper's 57 cannot be "
-            f"an evaluation count of a 50-hawk, 200-iteration HHO, so its definition is unknown. "
-            f"HHO is slower than A* ({hho['time_s'] * 1e3:.1f} ms vs {ast['time_s'] * 1e3:.2f} ms), as the paper's "
-            f"ordering (3.25 s vs 1.92 s) says. The optimised-DWA rows are added when the DWA simulator is merged.")
+            f"{_fmt(hho['length_m'])} m on average (paper's HHO: 36.3 m); improved A* alone gives "
+            f"{_fmt(ast['length_m'])} m (straight line {straight:.1f} m) in {ast['time_s'] * 1e3:.2f} ms.")
     table = Table("dwa_static", "Static map: search nodes, path length, turns, path nodes, time", cols, rows,
                   STATIC_PAPER, " ".join(para))
     fig = _static_figure(sc, results, out)
@@ -490,7 +512,25 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
         f"{_fmt(ast[10]['length_m'])} / {_fmt(ast[30]['length_m'])} / {_fmt(ast[50]['length_m'])} m. "
         f"Note that the paper's optimised-DWA 24.5 m at 10 % is shorter than the straight line between the static "
         f"map's start and goal ({straight:.1f} m), so the paper's density maps cannot share those endpoints; we keep "
-        f"them. The optimised-DWA and DWA rows are added when the simulator is merged.")
+        f"them.")
+    od = {r["density_pct"]: r for r in rows if r["algorithm"] == METHOD_LABELS["optimized-dwa"]}
+    pd_ = {r["density_pct"]: r for r in rows if r["algorithm"] == METHOD_LABELS["dwa"]}
+    if od and pd_:
+        def trip(d: Dict[int, Dict[str, Any]], key: str) -> str:
+            return " / ".join(_fmt(d[p][key]) for p in (10, 30, 50))
+        shorter = all(np.isfinite(od[p]["length_m"]) and np.isfinite(hho[p]["length_m"])
+                      and od[p]["length_m"] < hho[p]["length_m"] for p in (10, 30, 50))
+        higher = all(od[p]["success_pct"] >= hho[p]["success_pct"] for p in (10, 30, 50))
+        para += (
+            f" Optimised DWA (improved A* global path + optimised DWA, simulated) succeeds in {trip(od, 'success_pct')} % "
+            f"(paper: 100 / 98 / 92 %), plain DWA (classic A* + DWA) in {trip(pd_, 'success_pct')} %; optimised DWA "
+            f"drives {trip(od, 'length_m')} m (paper: 24.5 / 27.8 / 32.1 m) with {trip(od, 'turns')} turning episodes "
+            f"(paper: 5 / 8 / 11), plain DWA {trip(pd_, 'length_m')} m with {trip(pd_, 'turns')}. The claim that "
+            f"optimised DWA succeeds at least as often as HHO {'holds' if higher else 'does not hold'} at every density; "
+            f"that its paths are shorter than HHO's {'holds' if shorter else 'does not hold (or HHO has no successful run)'} "
+            f"at every density. The paper's optimised DWA is not compared with plain DWA in this table; ours is, and the "
+            f"difference between the two is small next to the map-to-map spread (a few maps either way). Success of a "
+            f"DWA run = goal reached without a collision within the time limit; HHO's = a collision-free global path.")
     table = Table("dwa_density", "Density sweep: average path length, turns and success rate", cols, rows,
                   DENSITY_PAPER, para)
     n = len(items) // len(DENSITIES)
@@ -500,11 +540,6 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
               f"path was {100 * acc[0.1]:.1f} / {100 * acc[0.3]:.1f} / {100 * acc[0.5]:.2f} %. HHO: {HHO_PARAMS}, "
               f"seed j on map j. Length and turns are averaged over the successful runs.")
     return Section("Optimised-DWA paper: obstacle-density sweep", [table], [], params)
-
-
-# ---------------------------------------------------------------------------------------------------
-# Slots for experiments that need other branches (defined, not registered yet)
-# ---------------------------------------------------------------------------------------------------
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -595,13 +630,125 @@ def _ia_reduce(items, results, out: Path, quick: bool) -> Section:
     return Section("Improved-A* paper: 35 x 35 grids", [table], figs, params)
 
 
-def slot_dwa_dynamic() -> Optional[Experiment]:
-    """SLOT (issue 4): the dynamic scene (new obstacles on the planned route and moving discs).
+# ---------------------------------------------------------------------------------------------------
+# (d) dynamic scenes: new obstacles on the planned route, moving obstacles
+# ---------------------------------------------------------------------------------------------------
 
-    To plug in: items = (method, seed) for method in ("hho", "optimized-dwa", "dwa"); run_item loads
-    :func:`gridnav.scenes.load_dwa_static` and calls ``_simulate_row(method, grid, start, goal, seed, 1.0,
-    obstacles=scene.moving_obstacles, new_obstacles=scene.new_obstacles)`` (HHO through
-    ``gridnav.simulate(..., method="hho")``); reduce: success, collisions, length, turns, and a trajectory
-    figure. Also add "optimized-dwa" and "dwa" to STATIC_METHODS and DENSITY_METHODS.
-    """
-    return None
+DYNAMIC_METHODS: Tuple[str, ...] = ("optimized-dwa", "dwa", "hho")
+DYNAMIC_SCENARIOS = {
+    "new": "3 new obstacles on the planned route (appear after planning, seen within 3 m)",
+    "moving": "the scene's 3 moving discs",
+    "new+moving": "new obstacles and the scene's moving discs",
+    "new+random-moving": "new obstacles and 3 random moving discs (drawn from the seed)",
+}
+
+
+def _dynamic_items(quick: bool) -> List[Any]:
+    items = []
+    for sc in DYNAMIC_SCENARIOS:
+        for m in DYNAMIC_METHODS:
+            # DWA runs on the fixed scenes are deterministic; HHO and the random discs depend on the seed.
+            n = (3 if quick else 10) if (sc == "new+random-moving" or m == "hho") else 1
+            items += [{"scenario": sc, "method": m, "seed": s} for s in range(n)]
+    return items
+
+
+def _dynamic_run(item: Dict[str, Any]) -> Dict[str, Any]:
+    from .scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    scen = item["scenario"]
+    new = np.asarray(sc.new_obstacles, dtype=np.int64) if scen.startswith("new") else None
+    if scen in ("moving", "new+moving"):
+        obstacles: Any = np.asarray(sc.moving_obstacles, dtype=float)
+    elif scen == "new+random-moving":
+        obstacles = 3
+    else:
+        obstacles = None
+    row = _simulate_row(item["method"], sc.grid, sc.start, sc.goal, item["seed"], sc.grid.resolution,
+                        obstacles=obstacles, new_obstacles=new)
+    row["scenario"] = scen
+    return row
+
+
+def _dynamic_reduce(items, results, out: Path, quick: bool) -> Section:
+    from .scenes import load_dwa_static
+
+    rows = []
+    for scen, desc in DYNAMIC_SCENARIOS.items():
+        for m in DYNAMIC_METHODS:
+            rs = [r for r in results if r["scenario"] == scen and r["method"] == m]
+            if not rs:
+                continue
+            ok = [r for r in rs if r["success"]]
+            rows.append({"scenario": scen, "algorithm": METHOD_LABELS.get(m, m), "runs": len(rs),
+                         "success_pct": 100.0 * len(ok) / len(rs),
+                         "collisions": sum(1 for r in rs if r["collided"]),
+                         "length_m": _nanmean([r["length_m"] for r in ok]),
+                         "turns": _nanmean([r["turns"] for r in ok]),
+                         "replans": _nanmean([r["replans"] for r in rs]),
+                         "time_s": _nanmean([r["time_s"] for r in rs])})
+    cols = ["scenario", "algorithm", "runs", "success_pct", "collisions", "length_m", "turns", "replans", "time_s"]
+
+    def rate(m: str) -> float:
+        rs = [r for r in results if r["method"] == m]
+        return 100.0 * sum(r["success"] for r in rs) / max(1, len(rs))
+
+    def colls(m: str) -> int:
+        return sum(1 for r in results if r["method"] == m and r["collided"])
+
+    reasons = {m: sorted({r["reason"] for r in results if r["method"] == m and not r["success"]})
+               for m in DYNAMIC_METHODS}
+    od, hh = rate("optimized-dwa"), rate("hho")
+    para = (f"Over all dynamic runs, optimised DWA succeeds in {od:.0f} % ({colls('optimized-dwa')} collisions), plain "
+            f"DWA in {rate('dwa'):.0f} % ({colls('dwa')} collisions) and HHO (its global path tracked by the plain DWA, "
+            f"replanned with HHO when a discovered obstacle blocks it) in {hh:.0f} % ({colls('hho')} collisions). "
+            f"The paper's claim that optimised DWA avoids the new obstacles while HHO fails to "
+            f"{'holds' if od >= hh and od == 100 else ('holds in direction' if od > hh else 'does not hold')} on our "
+            f"runs. Failure reasons: " + "; ".join(f"{METHOD_LABELS.get(m, m)}: {', '.join(v) or 'none'}"
+                                                    for m, v in reasons.items()) +
+            ". The paper gives no table for this experiment (only a figure and the statement above), so there is no "
+            "paper row; a run succeeds when the robot reaches the goal without touching a static cell or a disc.")
+    table = Table("dwa_dynamic", "Dynamic scenes: success, collisions, path length, turns", cols, rows, [], para)
+    sc = load_dwa_static()
+    fig = _dynamic_figure(sc, results, out)
+    params = ("Scene `maps/dwa_static/static20.{map,json}`: " + "; ".join(f"`{k}`: {v}" for k, v in
+                                                                        DYNAMIC_SCENARIOS.items()) +
+              f". Robot radius 0.2 m, global path on the map inflated by 0.2 + 0.2 m, sensor range 3 m, control "
+              f"period 0.1 s, time limit 200 s, a run is 'stuck' after 30 s without progress. HHO: {HHO_PARAMS}.")
+    return Section("Optimised-DWA paper: dynamic scenes", [table], [fig], params)
+
+
+def _dynamic_figure(sc, results, out: Path) -> Figure:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 5.5))
+    ax.imshow(sc.grid.occupied, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
+    for x, y in sc.new_obstacles:
+        ax.add_patch(plt.Rectangle((x, y), 1, 1, color="0.55", zorder=2))
+    colors = {"hho": "tab:orange", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+    for r in results:
+        if r["scenario"] == "new+moving" and r["seed"] == 0 and r["path"]:
+            p = np.asarray(r["path"]) + 0.5
+            ax.plot(p[:, 0], p[:, 1], "-", lw=1.6, color=colors.get(r["method"], "k"),
+                    label=f"{METHOD_LABELS.get(r['method'], r['method'])}: "
+                          f"{'goal' if r['success'] else r['reason']}", zorder=3)
+    for x, y, vx, vy, rad in sc.moving_obstacles:
+        ax.add_patch(plt.Circle((x, y), rad, color="tab:purple", alpha=0.6, zorder=4))
+        ax.arrow(x, y, 4 * vx, 4 * vy, width=0.05, color="tab:purple", zorder=4)
+    ax.plot(*sc.start_world, "go", ms=8)
+    ax.plot(*sc.goal_world, "r*", ms=12)
+    ax.set_xlim(0, 20)
+    ax.set_ylim(0, 20)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=1, fontsize=7)
+    ax.set_title("new obstacles (gray) + moving discs (purple, start positions): driven trajectories", fontsize=8)
+    name = "dwa_dynamic.png"
+    fig.savefig(out / name, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    return Figure(name, "Driven trajectories in the scene with new obstacles (gray) and moving discs (purple, "
+                        "at their start positions; arrows: 4 s of motion).")

@@ -41,21 +41,30 @@ class SimulationResult:
     discovered_cells: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), dtype=np.int64))  #: (K', 2)
     method: str = ""              #: the method simulated
     steps_infeasible: int = 0     #: control steps in which every DWA candidate was rejected
+    global_expansions: int = 0    #: the initial global plan's expansions (fitness evaluations for HHO)
 
 
-# Method name -> whether the local planner is the optimised DWA. A new method (e.g. "hho", a global
-# planner followed by a local planner) is added here and in _global_planner().
-_METHODS = {"optimized-dwa": True, "dwa": False}
+# Method name -> whether the local planner is the optimised DWA. "hho" is a global planner (the HHO
+# baseline) whose path is tracked by the plain DWA, the same local tracker the "dwa" method uses.
+_METHODS = {"optimized-dwa": True, "dwa": False, "hho": False}
 
+def _global_planner(method: str, seed: int = 0) -> Any:
+    """The global planner of a method: an object with ``plan(grid, start_cell, goal_cell)``.
 
-def _global_planner(method: str) -> Any:
-    """The global planner of a method: an object with ``plan(grid, start_cell, goal_cell)``."""
+    optimized-dwa: the improved A* of the seed paper (24 neighbours, L(d), concave penalty), as the
+    optimised-DWA paper plans its global path with an improved A*; dwa: classic 8-neighbour A*;
+    hho: the HHO baseline (seeded with ``seed``).
+    """
     if method == "optimized-dwa":
-        # TODO: gridnav.ImprovedAStar (issue 3) once merged; 24-neighbour Euclidean A* until then.
-        return AStar(neighborhood=24, heuristic="euclidean")
+        from .improved import ImprovedAStar
+
+        return ImprovedAStar()
     if method == "dwa":
         return AStar()
-    # Hook: method == "hho" -> gridnav.HHO(...) once available (its plan() must return the same result type).
+    if method == "hho":
+        from .hho import HHO, TUNED_PARAMS
+
+        return HHO(seed=seed, **TUNED_PARAMS)
     raise ValueError(f"method must be one of {sorted(_METHODS)}, got {method!r}")
 
 
@@ -166,7 +175,8 @@ def _repair(cells: np.ndarray, inflated: _core.Grid, known: _core.Grid, radius: 
 
 def _plan(planner: Any, known: _core.Grid, inflate_m: float, start_xy, goal_xy, robot_radius: float = 0.0):
     """Plans on the known grid inflated by inflate_m (the start and goal cells are kept free); long moves
-    that graze obstacles closer than robot_radius are repaired (see _repair)."""
+    that graze obstacles closer than robot_radius are repaired (see _repair). Returns (world path or None,
+    the planner's expansions, the inflated grid)."""
     inflated = known.inflate(inflate_m)
     s, g = known.world_to_cell(*start_xy), known.world_to_cell(*goal_xy)
     for c in (s, g):
@@ -174,11 +184,11 @@ def _plan(planner: Any, known: _core.Grid, inflate_m: float, start_xy, goal_xy, 
             inflated.set_cell(c[0], c[1], _core.FREE)
     res = planner.plan(inflated, s, g)
     if not res.found:
-        return None, None, inflated
+        return None, int(res.expansions), inflated
     cells = np.asarray(res.path, dtype=np.float64).reshape(-1, 2)  # cells (float waypoints for HHO)
     if robot_radius > 0.0 and np.allclose(cells, np.round(cells)):
         cells = _repair(cells, inflated, known, robot_radius)
-    return _world_path(known, cells, start_xy, goal_xy), cells, inflated
+    return _world_path(known, cells, start_xy, goal_xy), int(res.expansions), inflated
 
 
 def _path_blocked(inflated: _core.Grid, path: np.ndarray, from_index: int) -> bool:
@@ -210,7 +220,8 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
 
     Args:
         grid: the static map known before the run (never modified).
-        method: "optimized-dwa" (global path from _global_planner, optimised DWA) or "dwa" (classic A*, plain DWA).
+        method: "optimized-dwa" (improved A* global path, optimised DWA), "dwa" (classic A*, plain DWA) or
+            "hho" (HHO global path, tracked by the plain DWA).
         obstacles: None, an (M, 5) array of moving discs (x, y, vx, vy, radius), or an int M: that many random
             discs (speeds 0.1-0.3 m/s, radius 0.25 m) drawn with `seed`, at least 3 m from start and goal.
         new_obstacles: static obstacles absent from `grid` at planning time: (K, 2) integer cells or a bool
@@ -263,10 +274,10 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     undiscovered = np.ones(len(new_cells), dtype=bool)
     new_centres = np.array([grid.cell_to_world(float(c[0]), float(c[1])) for c in new_cells]).reshape(-1, 2)
 
-    planner = global_planner if global_planner is not None else _global_planner(method)
+    planner = global_planner if global_planner is not None else _global_planner(method, seed)
     inflate_m = config.robot_radius + inflation_m
     t0 = time.perf_counter()
-    path, _, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), config.robot_radius)
+    path, global_expansions, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), config.robot_radius)
     compute = time.perf_counter() - t0
     empty = np.zeros((0, 2))
     dt = config.dt
@@ -276,7 +287,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     if path is None:
         return SimulationResult(False, False, "no_path", np.array(traj), 0.0, 0.0, 0, 0.0, compute, empty,
                                 [], 0, np.array(disc_log).reshape(len(disc_log), len(discs), 5), new_cells,
-                                np.zeros((0, 2), dtype=np.int64), method)
+                                np.zeros((0, 2), dtype=np.int64), method, 0, global_expansions)
     paths = [path]
     dwa = DWA(config, optimized=_METHODS[method])
     replans = 0
@@ -348,7 +359,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     return SimulationResult(success and not collided, collided, reason, tr, t, length, _turns(tr[1:, 4], turn_rate_threshold),
                             turning, compute, paths[0], paths, replans, disc_arr, new_cells,
                             new_cells[~undiscovered] if len(new_cells) else np.zeros((0, 2), dtype=np.int64),
-                            method, infeasible)
+                            method, infeasible, global_expansions)
 
 
 def _remaining(path: np.ndarray, x: float, y: float) -> float:

@@ -49,7 +49,9 @@ def test_report_tables_numeric(quick_report):
     for header, rows in tables:
         ours = [r for r in rows if r[0] == "ours"]
         paper = [r for r in rows if r[0] == "paper"]
-        assert ours and paper
+        assert ours
+        if "scenario" not in header:  # the paper has no table for the dynamic scenes (only a figure)
+            assert paper
         if "success_pct" not in header:  # the improved-A* table: every measured cell is a number
             text = {"source", "algorithm", "maps_set"}
             for r in ours:
@@ -69,10 +71,10 @@ def test_report_tables_numeric(quick_report):
 
 def test_csvs_parse(quick_report):
     files = sorted(quick_report.glob("*.csv"))
-    assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "improved_astar_table"}
+    assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "dwa_dynamic", "improved_astar_table"}
     for f in files:
         rows = list(csv.DictReader(f.open()))
-        assert {r["source"] for r in rows} == {"ours", "paper"}
+        assert {r["source"] for r in rows} == ({"ours"} if f.stem == "dwa_dynamic" else {"ours", "paper"})
         for r in rows:
             if r["source"] == "ours":
                 if "success_pct" not in r:
