@@ -139,29 +139,37 @@ Status DistanceField::inflate(const Grid& grid, double radius_m, Grid* out) cons
   return Status::Success;
 }
 
-double clearance_exact(const Grid& grid, Point2 p, double max_m, bool unknown_is_free) {
+double clearance_exact_cell(const Grid& grid, double qx, double qy, double max_m, bool unknown_is_free) {
   if (grid.empty() || !(max_m > 0.0)) return 0.0;
-  const Point2 q = grid.world_to_cell_continuous(p);
   const double W = grid.width(), H = grid.height(), res = grid.resolution();
-  if (!(q.x >= 0.0 && q.y >= 0.0 && q.x < W && q.y < H)) return 0.0;
-  double best = std::min(std::min(q.x, W - q.x), std::min(q.y, H - q.y)) * res;
+  if (!(qx >= 0.0 && qy >= 0.0 && qx < W && qy < H)) return 0.0;
+  double best = std::min(std::min(qx, W - qx), std::min(qy, H - qy)) * res;
   if (best > max_m) best = max_m;
   const int k = static_cast<int>(std::ceil(max_m / res));
-  const int cx = static_cast<int>(q.x), cy = static_cast<int>(q.y);
+  const int cx = static_cast<int>(qx), cy = static_cast<int>(qy);
   const int x0 = std::max(0, cx - k), x1 = std::min(grid.width() - 1, cx + k);
   const int y0 = std::max(0, cy - k), y1 = std::min(grid.height() - 1, cy + k);
   double best_c = best / res;  // in cells
+  const std::uint8_t* cells = grid.data();
   for (int y = y0; y <= y1; ++y) {
-    const double dy = std::max(std::max(y - q.y, 0.0), q.y - (y + 1));
+    const double dy = std::max(std::max(y - qy, 0.0), qy - (y + 1));
     if (dy >= best_c) continue;
+    const std::uint8_t* row = cells + static_cast<std::size_t>(y) * static_cast<std::size_t>(grid.width());
     for (int x = x0; x <= x1; ++x) {
-      if (grid.is_free(x, y, unknown_is_free)) continue;
-      const double dx = std::max(std::max(x - q.x, 0.0), q.x - (x + 1));
-      const double d = std::sqrt(dx * dx + dy * dy);
-      if (d < best_c) best_c = d;
+      const std::uint8_t v = row[x];
+      if (v == kFree || (unknown_is_free && v == kUnknown)) continue;
+      const double dx = std::max(std::max(x - qx, 0.0), qx - (x + 1));
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < best_c * best_c) best_c = std::sqrt(d2);
     }
   }
   return best_c * res;
+}
+
+double clearance_exact(const Grid& grid, Point2 p, double max_m, bool unknown_is_free) {
+  if (grid.empty() || !(max_m > 0.0)) return 0.0;
+  const Point2 q = grid.world_to_cell_continuous(p);
+  return clearance_exact_cell(grid, q.x, q.y, max_m, unknown_is_free);
 }
 
 double clearance_hybrid(const Grid& grid, const DistanceField& field, Point2 p, double exact_below_m,

@@ -247,7 +247,7 @@ double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
       const double border = std::min(std::min(qx, g.width() - qx), std::min(qy, g.height() - qy)) * res;
       st = std::min(lb, border);  // the obstacle is farther than exact_within; the border is exact
     } else {
-      st = clearance_exact(g, {x, y}, exact_within, c.unknown_is_free);  // collision decisions are exact
+      st = clearance_exact_cell(g, qx, qy, exact_within, c.unknown_is_free);  // collision decisions are exact
     }
     best = st - c.robot_radius;
   }

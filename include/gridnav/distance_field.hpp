@@ -81,6 +81,9 @@ class DistanceField {
 /// cells within max_m (the result is capped at max_m); 0 when p is outside the grid. Unknown counts as
 /// blocked unless unknown_is_free. Used for collision decisions where the field's approximation is too coarse.
 double clearance_exact(const Grid& grid, Point2 p, double max_m, bool unknown_is_free = false);
+/// clearance_exact at continuous cell coordinates (qx, qy) (world_to_cell_continuous of the point); for
+/// callers that already have them (the DWA's clearance critic).
+double clearance_exact_cell(const Grid& grid, double qx, double qy, double max_m, bool unknown_is_free = false);
 
 /// Clearance (m) of world point p to blocked cells and the grid border: exact (clearance_exact) wherever
 /// the field's rigorous lower bound (centre distance - offset from the centre - resolution/sqrt(2)) is below

@@ -389,7 +389,10 @@ def _static_reduce(items, results, out: Path, quick: bool) -> Section:
               f"{sc.start} (world {sc.start_world} m), goal cell {sc.goal} (world {sc.goal_world} m). "
               f"HHO: {HHO_PARAMS} plus the defaults of `gridnav.HHO` (segment penalty 100, cell penalty 10, "
               f"E = 2 E0 (1 - t/T), J = 2 (1 - r5), Levy beta 1.5, scale 0.01); seeds "
-              f"0..{sum(1 for i in items if i['method'] == 'hho') - 1}. Improved A*: {IMPROVED_ASTAR_LABEL}. "
+              f"0..{sum(1 for i in items if i['method'] == 'hho') - 1}. Improved A*: `gridnav.ImprovedAStar()` (24 "
+              f"neighbours, beta 0.5, sigma 10). Optimised DWA / DWA: `gridnav.simulate(method='optimized-dwa' / 'dwa')`, "
+              f"default `DWAConfig` (paper's a_v 0.2 m/s^2, a_w 20 rad/s^2, k1..k4 0.05/0.2/0.2/0.1, dt 0.1 s, "
+              f"inflation 0.2 m; see docs/dwa.md), deterministic without moving obstacles (one run each). "
               f"Means over runs; length, turns and path nodes over the successful runs only.")
     return Section("Optimised-DWA paper: static map", [table], [fig], params)
 
@@ -704,8 +707,12 @@ def _dynamic_reduce(items, results, out: Path, quick: bool) -> Section:
             f"DWA in {rate('dwa'):.0f} % ({colls('dwa')} collisions) and HHO (its global path tracked by the plain DWA, "
             f"replanned with HHO when a discovered obstacle blocks it) in {hh:.0f} % ({colls('hho')} collisions). "
             f"The paper's claim that optimised DWA avoids the new obstacles while HHO fails to "
-            f"{'holds' if od >= hh and od == 100 else ('holds in direction' if od > hh else 'does not hold')} on our "
-            f"runs. Failure reasons: " + "; ".join(f"{METHOD_LABELS.get(m, m)}: {', '.join(v) or 'none'}"
+            + ("holds" if od == 100 and hh < 100 else
+               "holds only for its first half: optimised DWA avoids them, but so does HHO once its path is tracked "
+               "and replanned like the others (the paper does not say how its HHO reacted to new obstacles)"
+               if od == 100 else
+               "holds in direction (optimised DWA succeeds more often)" if od > hh else "does not hold")
+            + f" on our runs. Failure reasons: " + "; ".join(f"{METHOD_LABELS.get(m, m)}: {', '.join(v) or 'none'}"
                                                     for m, v in reasons.items()) +
             ". The paper gives no table for this experiment (only a figure and the statement above), so there is no "
             "paper row; a run succeeds when the robot reaches the goal without touching a static cell or a disc.")

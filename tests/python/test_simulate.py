@@ -71,7 +71,7 @@ def test_no_path_and_bad_arguments():
     r = gridnav.simulate(g, (1.5, 1.5, 0.0), (8.5, 8.5))
     assert not r.success and r.reason == "no_path"
     with pytest.raises(ValueError, match="method"):
-        gridnav.simulate(g, (1.5, 1.5, 0.0), (8.5, 8.5), method="hho")
+        gridnav.simulate(g, (1.5, 1.5, 0.0), (8.5, 8.5), method="bogus")
     with pytest.raises(ValueError, match="start"):
         gridnav.simulate(g, (1.5, 1.5), (8.5, 8.5))
     with pytest.raises(ValueError, match="goal"):
@@ -111,3 +111,16 @@ def test_animation_writes_png_and_gif(tmp_path):
     gif = save_gif(r, g, tmp_path / "run.gif", every=10)
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert gif.read_bytes()[:3] == b"GIF"
+
+
+def test_hho_method_follows_an_hho_path():
+    """method="hho": the global path is HHO's polyline (float waypoints), tracked by the plain DWA."""
+    from gridnav.scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    r = gridnav.simulate(sc.grid, (1.5, 19.5, -0.785), (19.5, 1.5), method="hho", seed=0, record_obstacles=False)
+    assert r.method == "hho"
+    assert r.success and not r.collided
+    gp = np.asarray(r.global_path)
+    assert not np.allclose(gp, np.round(gp * 2) / 2)  # HHO waypoints are not cell centres
+    assert r.global_expansions >= 50 * 200  # fitness evaluations of 50 hawks x 200 iterations
