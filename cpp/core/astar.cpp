@@ -194,7 +194,8 @@ Status AStarPlanner::set_params(const SearchParams& params) {
 }
 
 std::size_t AStarPlanner::state_bytes() const {
-  return nodes_.capacity() * sizeof(NodeState) + heap_.capacity() * sizeof(HeapEntry);
+  return nodes_.capacity() * sizeof(NodeState) + heap_.capacity() * sizeof(HeapEntry) + band_.capacity() +
+         mask_row_.capacity() * sizeof(std::uint32_t);
 }
 
 void AStarPlanner::prepare(const Grid& grid) {
@@ -227,12 +228,14 @@ void AStarPlanner::prepare(const Grid& grid) {
   // Legal-move mask of every cell, once per grid revision: bit m is set when every cell move m sweeps
   // (target included) is free. The search then never looks at the map itself (and the corner-cutting
   // rule costs nothing per expansion). Row by row, so the inner loops vectorise.
-  // Read straight from the grid (outside = blocked), so no padded copy of the map is kept: the per-cell
-  // search state stays NodeState (16 bytes) alone.
-  mask_row_.assign(static_cast<std::size_t>(pw), 0u);
+  // No padded copy of the whole map is kept (the per-cell search state stays NodeState, 16 bytes): for
+  // each row, the 2 * pad + 1 grid rows around it are converted into a small padded band of blocked
+  // bytes (outside the grid = blocked), and the masks are OR-ed from it with vectorisable loops.
   const int nm = static_cast<int>(move_off_.size());
+  const int band_h = 2 * pad + 1;
+  band_.assign(static_cast<std::size_t>(band_h) * pw, 1u);
+  mask_row_.assign(static_cast<std::size_t>(pw), 0u);
   const std::vector<Move>& moves = nbh_.moves();
-  auto cell_blocked = [&](std::uint8_t v) { return !(v == kFree || (unk_free && v == kUnknown)); };
   for (int y = 0; y < ph; ++y) {
     const std::size_t base = static_cast<std::size_t>(y) * pw;
     NodeState* nrow = nodes_.data() + base;
@@ -241,31 +244,33 @@ void AStarPlanner::prepare(const Grid& grid) {
       for (int x = 0; x < pw; ++x) nrow[x].info = 0u;
       continue;
     }
+    // band row r holds grid row gy - pad + r, padded by `pad` blocked columns on each side.
+    for (int r = 0; r < band_h; ++r) {
+      std::uint8_t* brow = band_.data() + static_cast<std::size_t>(r) * pw;
+      const int sy = gy - pad + r;
+      if (sy < 0 || sy >= gh) {
+        std::fill(brow, brow + pw, std::uint8_t{1});
+        continue;
+      }
+      const std::uint8_t* srow = src + static_cast<std::size_t>(sy) * gw;
+      for (int x = 0; x < gw; ++x) {
+        const std::uint8_t v = srow[x];
+        brow[x + pad] = (v == kFree || (unk_free && v == kUnknown)) ? 0u : 1u;
+      }
+    }
     // mrow[x] collects the moves that sweep a blocked cell; legal = the others.
     std::uint32_t* mrow = mask_row_.data();
     for (int x = 0; x < pw; ++x) mrow[x] = 0u;
     for (int m = 0; m < nm; ++m) {
       const std::uint32_t bit = 1u << m;
       for (const Cell2& c : moves[m].swept) {
-        const int sy = gy + c.y;
-        if (sy < 0 || sy >= gh) {
-          for (int x = pad; x < pw - pad; ++x) mrow[x] |= bit;
-          continue;
-        }
-        const std::uint8_t* srow = src + static_cast<std::size_t>(sy) * gw;
-        // Grid columns gx = x - pad; swept column gx + c.x must lie in [0, gw).
-        const int x_lo = std::max(pad, pad - c.x), x_hi = std::min(pw - pad, gw + pad - c.x);
-        for (int x = pad; x < x_lo; ++x) mrow[x] |= bit;
-        for (int x = std::max(x_hi, pad); x < pw - pad; ++x) mrow[x] |= bit;
-        for (int x = x_lo; x < x_hi; ++x) mrow[x] |= cell_blocked(srow[x - pad + c.x]) ? bit : 0u;
+        const std::uint8_t* sw = band_.data() + static_cast<std::size_t>(pad + c.y) * pw + c.x;
+        for (int x = pad; x < pw - pad; ++x) mrow[x] |= sw[x] ? bit : 0u;
       }
     }
     const std::uint32_t all = (1u << nm) - 1u;  // nm <= 24
-    const std::uint8_t* own = src + static_cast<std::size_t>(gy) * gw;
-    for (int x = 0; x < pw; ++x) {
-      const int gx = x - pad;
-      nrow[x].info = (gx < 0 || gx >= gw || cell_blocked(own[gx])) ? 0u : (~mrow[x] & all);
-    }
+    const std::uint8_t* own = band_.data() + static_cast<std::size_t>(pad) * pw;
+    for (int x = 0; x < pw; ++x) nrow[x].info = own[x] ? 0u : (~mrow[x] & all);
   }
   cached_revision_ = grid.revision();
   cached_unknown_free_ = unk_free;

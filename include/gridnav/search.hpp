@@ -158,6 +158,7 @@ class AStarPlanner {
   std::vector<double> move_cost_;
   std::vector<std::int32_t> move_dx_, move_dy_;
   std::vector<std::uint32_t> mask_row_;  // scratch row for the legal-move masks (prepare())
+  std::vector<std::uint8_t> band_;       // (2 radius + 1) padded rows of blocked bytes (prepare())
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;
   std::vector<double> weight_table_;  // L(d) per |d| (DynamicX), reused across queries
