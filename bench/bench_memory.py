@@ -4,7 +4,7 @@
 
 Reports, per cell of the map: peak RSS growth of the process (ru_maxrss: numpy input, the Grid, and the
 planner's C++ buffers, which tracemalloc cannot see), tracemalloc's peak of Python-side allocations,
-and AStarPlanner.state_bytes (per-cell node state + padded blocked map + open-list capacity). Writes the
+and AStarPlanner.state_bytes (per-cell node state + open-list capacity). Writes the
 "Memory" section of bench/RESULTS.md.
 """
 
@@ -79,9 +79,9 @@ def main() -> int:
         "  afterwards; the 1 B/cell bool mask; the 1 B/cell Grid. Python allocations traced by tracemalloc peaked at",
         f"  {tm_peak / cells:.2f} B/cell).",
         f"- state_bytes = {NODE_STATE_BYTES} B NodeState x padded cells (radius-2 border: {padded / cells:.4f} x cells)",
-        "  + 1 B blocked map per padded cell + 24 B x open-list capacity. The per-cell node state is 16 B; the",
-        "  blocked map adds 1 B/cell and the open list 24 B per entry (lazy deletion, at most one entry per",
-        "  relaxation), so the total is above 16 B/cell (see docs/robustness.md, Memory).",
+        "  + 24 B x open-list capacity + a few rows of scratch. The per-cell state is the 16 B NodeState (it also",
+        "  holds the cell's legal-move mask); the open list adds 24 B per entry (lazy deletion, at most one entry",
+        "  per relaxation), a few hundredths of a byte per cell here (see docs/robustness.md, Memory).",
         "- Node state is allocated for every cell of the map at the first query (flat arrays, stamped, never",
         "  cleared), not only for the cells a query touches.",
     ]

@@ -521,6 +521,9 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
     if od and pd_:
         def trip(d: Dict[int, Dict[str, Any]], key: str) -> str:
             return " / ".join(_fmt(d[p][key]) for p in (10, 30, 50))
+
+        def diff(key: str, spec: str) -> str:
+            return " / ".join(format(od[p][key] - pd_[p][key], spec) for p in (10, 30, 50))
         shorter = all(np.isfinite(od[p]["length_m"]) and np.isfinite(hho[p]["length_m"])
                       and od[p]["length_m"] < hho[p]["length_m"] for p in (10, 30, 50))
         higher = all(od[p]["success_pct"] >= hho[p]["success_pct"] for p in (10, 30, 50))
@@ -531,9 +534,10 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
             f"(paper: 5 / 8 / 11), plain DWA {trip(pd_, 'length_m')} m with {trip(pd_, 'turns')}. The claim that "
             f"optimised DWA succeeds at least as often as HHO {'holds' if higher else 'does not hold'} at every density; "
             f"that its paths are shorter than HHO's {'holds' if shorter else 'does not hold (or HHO has no successful run)'} "
-            f"at every density. The paper's optimised DWA is not compared with plain DWA in this table; ours is, and the "
-            f"difference between the two is small next to the map-to-map spread (a few maps either way). Success of a "
-            f"DWA run = goal reached without a collision within the time limit; HHO's = a collision-free global path.")
+            f"at every density. The paper has no plain-DWA row here; ours: optimised minus plain DWA success "
+            f"{diff('success_pct', '+.0f')} points, driven length {diff('length_m', '+.2f')} m "
+            f"(with {od[10]['maps']} maps per density one map is 1 point). Success of a DWA run = goal reached without "
+            f"a collision within the time limit; HHO's = a collision-free global path.")
     table = Table("dwa_density", "Density sweep: average path length, turns and success rate", cols, rows,
                   DENSITY_PAPER, para)
     n = len(items) // len(DENSITIES)
@@ -550,12 +554,14 @@ def _density_reduce(items, results, out: Path, quick: bool) -> Section:
 # ---------------------------------------------------------------------------------------------------
 
 IA_COLUMNS = ["maps_set", "algorithm", "obstacles_pct", "maps", "path_length", "path_length_sd", "searched_nodes",
-              "searched_nodes_sd", "time_ms", "search_ms", "detect_ms", "turning_angle_deg", "turns",
+              "searched_nodes_sd", "time_ms", "search_ms", "detect_ms", "prep_ms", "turning_angle_deg", "turns",
               "opt_length_pct", "opt_nodes_pct", "opt_time_pct", "opt_search_time_pct", "opt_angle_pct"]
 
 
 def _more_less(pct: float, pos: str, neg: str) -> str:
-    """'3.1 % longer' / '2.0 % shorter' from a signed percentage."""
+    """'3.1 % longer' / '2.0 % shorter' from a signed percentage ('4.2x slower' beyond 100 %)."""
+    if pct >= 100.0:
+        return f"{1.0 + pct / 100.0:.1f}x {pos}"
     return f"{abs(pct):.1f} % {pos if pct >= 0 else neg}"
 
 
@@ -590,7 +596,7 @@ def _ia_reduce(items, results, out: Path, quick: bool) -> Section:
                      "algorithm": ia.LABELS[s["algorithm"]], "obstacles_pct": s["density"], "maps": s["maps"],
                      "path_length": s["length"], "path_length_sd": s["length_sd"], "searched_nodes": s["expansions"],
                      "searched_nodes_sd": s["expansions_sd"], "time_ms": s["time_ms"], "search_ms": s["search_ms"],
-                     "detect_ms": s["detect_ms"], "turning_angle_deg": s["turning_angle_deg"], "turns": s["turns"],
+                     "detect_ms": s["detect_ms"], "prep_ms": s["prep_ms"], "turning_angle_deg": s["turning_angle_deg"], "turns": s["turns"],
                      "opt_length_pct": s["opt_length"], "opt_nodes_pct": s["opt_expansions"],
                      "opt_time_pct": s["opt_time"], "opt_search_time_pct": s["opt_search_time"],
                      "opt_angle_pct": s["opt_angle"]})
@@ -629,7 +635,9 @@ def _ia_reduce(items, results, out: Path, quick: bool) -> Section:
               f"`maps/seed001/astar35_{{10,20}}.map`, random maps seeds 0..{n_seeds - 1} per density "
               f"(`gridnav.experiments.improved_astar.random_map`). Improved A*: 24 neighbours, beta = "
               f"{st['beta']}, sigma = {st['sigma']}, 7 x 7 window, default shape library; classic A*: 8 neighbours, "
-              f"Euclidean h as in the paper. Times: fastest of 3 runs on a fresh grid. Means ± population sd.")
+              f"Euclidean h as in the paper. Times: search_ms = fastest of 3 queries once the planner has prepared the "
+              f"map (its legal-move masks: prep_ms, paid once per map); detect_ms = the concave detector on the map "
+              f"(improved A* only); time_ms = search + detector, the paper's per-query time. Means ± population sd.")
     return Section("Improved-A* paper: 35 x 35 grids", [table], figs, params)
 
 

@@ -62,7 +62,7 @@ def test_report_tables_numeric(quick_report):
         succ = header.index("success_pct")
         for r in ours:
             assert _num(r[succ])
-            numeric = [c for h, c in zip(header, r) if h not in ("source", "algorithm")]
+            numeric = [c for h, c in zip(header, r) if h not in ("source", "algorithm", "scenario")]
             if float(r[succ]) > 0:
                 assert all(_num(c) for c in numeric), r
     for fig in re.findall(r"\]\(([^)]+\.png)\)", md):

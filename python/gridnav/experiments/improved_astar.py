@@ -53,7 +53,7 @@ PAPER_TABLE: Tuple[Dict[str, Any], ...] = (
          opt_length=2.8, opt_expansions=70.9, opt_time=6.6, opt_angle=82.2),
 )
 
-METRICS = ("length", "expansions", "time_ms", "search_ms", "detect_ms", "turning_angle_deg", "turns")
+METRICS = ("length", "expansions", "time_ms", "search_ms", "detect_ms", "prep_ms", "turning_angle_deg", "turns")
 
 
 def planners(classic_heuristic: str = "euclidean", ablations: bool = False) -> Dict[str, Any]:
@@ -144,20 +144,27 @@ def map_text(occ: np.ndarray) -> str:
 
 def _row(source: str, density: int, seed: Optional[int], name: str, planner: Any, grid: _core.Grid,
          repeats: int = 3) -> Dict[str, Any]:
-    # Timing: the fastest of `repeats` runs, each on a fresh copy of the grid (so the improved planner
-    # recomputes its concave mask every time: detection is charged to every query).
+    # Timing. A first query on a fresh copy of the grid (new revision) pays the per-map preparation: the
+    # A* loop's legal-move masks (every planner) and, for the improved planner, the concave detector; its
+    # detector time is recorded. The search time is then the fastest of `repeats` queries on that grid
+    # (masks cached, as for a planner reused on a static map). The reported total charges the detector to
+    # the query (the paper runs its detection inside the search loop); the mask preparation is gridnav's
+    # implementation detail and is reported apart (prep_ms).
+    g = _core.Grid(grid.occupied)  # a new grid: new revision, so nothing is cached
+    first = planner.plan(g, START, GOAL)
+    det = float(getattr(planner, "last_detect_time_s", 0.0))
     best = None
     for _ in range(repeats):
-        g = _core.Grid(grid.occupied)  # a new grid: new revision, so no cached mask
         r = planner.plan(g, START, GOAL)
-        det = getattr(planner, "last_detect_time_s", 0.0)
-        if best is None or r.time_s < best[1]:
-            best = (r, r.time_s, det)
-    r, t, det = best
+        if best is None or r.time_s < best.time_s:
+            best = r
+    r = best
+    search = r.time_s
+    prep = max(0.0, first.time_s - det - search)
     return dict(source=source, density=density, seed=seed, algorithm=name, found=bool(r.found),
-                length=r.length, cost=r.cost, expansions=int(r.expansions), time_ms=t * 1e3,
-                search_ms=(t - det) * 1e3, detect_ms=det * 1e3, turning_angle_deg=r.turning_angle_deg,
-                turns=int(r.turns), nodes=int(r.nodes))
+                length=r.length, cost=r.cost, expansions=int(r.expansions), time_ms=(search + det) * 1e3,
+                search_ms=search * 1e3, detect_ms=det * 1e3, prep_ms=prep * 1e3,
+                turning_angle_deg=r.turning_angle_deg, turns=int(r.turns), nodes=int(r.nodes))
 
 
 def _random_rows(args: Tuple[int, int, str, bool]) -> List[Dict[str, Any]]:
@@ -289,8 +296,8 @@ def markdown_table(result: Dict[str, Any]) -> str:
     out.write(f"Seed 001 (improved A*): {st['size']}x{st['size']} grids, start {tuple(st['start'])}, goal "
               f"{tuple(st['goal'])}, {st['seeds']} random maps per density; classic A* h = "
               f"{st['classic_heuristic']}. Optimization % = (classic - algorithm) / classic x 100 "
-              "(of the means). Searched nodes = expansions. Time = wall-clock per query (fastest of 3), "
-              "the improved A*'s including its concave detector (column Detector); Opt. time % on that total, "
+              "(of the means). Searched nodes = expansions. Time = search (fastest of 3 on a prepared map) "
+              "plus, for the improved A*, its concave detector (column Detector); Opt. time % on that total, "
               "Opt. search % on the search alone.\n\n")
     out.write("| Source | Algorithm | Obstacles | Maps | Path length | Searched nodes | Time (ms) | Detector (ms) | "
               "Turning angle (°) | Turns | Opt. length % | Opt. nodes % | Opt. time % | Opt. search % | "
