@@ -194,7 +194,7 @@ def bench_pathfinding(queries: int) -> List[Dict]:
             path, _ = finder.find_path(pg.node(*s.start), pg.node(*s.goal), pg)
             tp.append(time.perf_counter() - t0)
             t0 = time.perf_counter()
-            r = planner.plan(grid, s.start, s.goal)
+            planner.plan(grid, s.start, s.goal)
             tg.append(time.perf_counter() - t0)
             length = sum(math.hypot(a.x - b.x, a.y - b.y) for a, b in zip(path[:-1], path[1:])) if path else -1
             ok += abs(length - s.optimal_length) <= 1e-4 * max(1.0, s.optimal_length)

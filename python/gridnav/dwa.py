@@ -8,7 +8,6 @@ C++ and returns a ``DwaCommand`` (v, w, feasible, candidates, scored, rejections
 from __future__ import annotations
 
 import dataclasses
-import math
 from dataclasses import dataclass
 from typing import Any, Optional
 

@@ -7,7 +7,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
+from .planners import GridPlanner
+from ._validate import check_bool, check_choice, check_grid, check_int, check_real
 
 
 #: The HHO set-up of gridnav's experiments (`gridnav reproduce`, ``simulate(method="hho")``): the paper's
@@ -19,7 +20,7 @@ TUNED_PARAMS = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "of
                 "init_spread": 3.0, "length_penalty": 20.0}
 
 
-class HHO:
+class HHO(GridPlanner):
     """Harris Hawks Optimization path planner.
 
     A hawk is ``waypoints`` intermediate points (continuous cell coordinates, an integer value is a
@@ -101,13 +102,6 @@ class HHO:
     def best_polyline(self) -> np.ndarray:
         """Best polyline of the last ``plan()`` (start, waypoints, goal), also when it collides."""
         return self._planner.best_polyline
-
-    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
-        """Plans from ``start`` to ``goal``, both (x, y) cells. Bad endpoints give a status, not an exception."""
-        check_grid(grid)
-        sx, sy = check_cell(start, "start")
-        gx, gy = check_cell(goal, "goal")
-        return self._planner.plan(grid, sx, sy, gx, gy)
 
     def fitness(self, grid: _core.Grid, polyline: Any) -> float:
         """The HHO fitness (length + penalties, cells) of an (N, 2) polyline in cell coordinates."""

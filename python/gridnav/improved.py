@@ -12,8 +12,8 @@ from typing import Any, List, Optional, Union
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
-from .planners import _HEURISTICS, _budget_params
+from ._validate import check_bool, check_choice, check_grid, check_int, check_real
+from .planners import _HEURISTICS, GridPlanner, _budget_params
 
 #: The default concave-shape library, as text (format: docs/improved-astar.md, or ConcaveShapes).
 DEFAULT_CONCAVE_SHAPES: str = _core.default_concave_library_text()
@@ -111,7 +111,7 @@ def detect_concave(grid: _core.Grid, window: int = 7, shapes: Union[None, str, C
     return _core.detect_concave(grid, lib._lib, w, check_bool(unknown_is_free, "unknown_is_free"))
 
 
-class ImprovedAStar:
+class ImprovedAStar(GridPlanner):
     """Improved A* (seed paper): f*(n) = g(n) + L(d) h(n) (+ sigma on concave-pocket nodes), 24 neighbours.
 
     Args:
@@ -188,13 +188,6 @@ class ImprovedAStar:
         if not self._params.concave:
             return np.zeros(grid.shape, dtype=bool)
         return detect_concave(grid, self._params.window, self._shapes, self._params.search.unknown_is_free)
-
-    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
-        """Plans from `start` to `goal`, both (x, y) cells. Bad endpoints give a status, not an exception."""
-        check_grid(grid)
-        sx, sy = check_cell(start, "start")
-        gx, gy = check_cell(goal, "goal")
-        return self._planner.plan(grid, sx, sy, gx, gy)
 
     def __repr__(self) -> str:
         return "ImprovedAStar(" + ", ".join(f"{k}={v!r}" for k, v in self._desc.items()) + ")"

@@ -27,7 +27,21 @@ def _budget_params(p: "_core.SearchParams", max_expansions: Optional[int], time_
         p.time_limit_s = check_real(time_limit_s, "time_limit_s", minimum=0.0, strict=True)
 
 
-class AStar:
+class GridPlanner:
+    """Base of the Python planners: validates the query and calls the compiled planner ``self._planner``
+    (which releases the GIL). A planner object keeps its buffers between queries; use one per thread."""
+
+    _planner: Any
+
+    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
+        """Plans from `start` to `goal`, both (x, y) cells. Bad endpoints give a status, not an exception."""
+        check_grid(grid)
+        sx, sy = check_cell(start, "start")
+        gx, gy = check_cell(goal, "goal")
+        return self._planner.plan(grid, sx, sy, gx, gy)
+
+
+class AStar(GridPlanner):
     """Grid A* with 4, 8, 16 or 24 neighbours.
 
     Args:
@@ -67,13 +81,6 @@ class AStar:
     @property
     def params(self) -> "_core.SearchParams":
         return self._planner.params
-
-    def plan(self, grid: _core.Grid, start: Any, goal: Any) -> _core.PlanResult:
-        """Plans from `start` to `goal`, both (x, y) cells. Bad endpoints give a status, not an exception."""
-        check_grid(grid)
-        sx, sy = check_cell(start, "start")
-        gx, gy = check_cell(goal, "goal")
-        return self._planner.plan(grid, sx, sy, gx, gy)
 
     def __repr__(self) -> str:
         p = self._params

@@ -720,7 +720,7 @@ def _dynamic_reduce(items, results, out: Path, quick: bool) -> Section:
                "and replanned like the others (the paper does not say how its HHO reacted to new obstacles)"
                if od == 100 else
                "holds in direction (optimised DWA succeeds more often)" if od > hh else "does not hold")
-            + f" on our runs. Failure reasons: " + "; ".join(f"{METHOD_LABELS.get(m, m)}: {', '.join(v) or 'none'}"
+            + " on our runs. Failure reasons: " + "; ".join(f"{METHOD_LABELS.get(m, m)}: {', '.join(v) or 'none'}"
                                                     for m, v in reasons.items()) +
             ". The paper gives no table for this experiment (only a figure and the statement above), so there is no "
             "paper row; a run succeeds when the robot reaches the goal without touching a static cell or a disc.")
