@@ -397,23 +397,30 @@ def _static_reduce(items, results, out: Path, quick: bool) -> Section:
     return Section("Optimised-DWA paper: static map", [table], [fig], params)
 
 
-def _static_figure(sc, results, out: Path) -> Figure:
+_COLORS = {"hho": "tab:orange", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+
+
+def _scene_axes(sc):
+    """(pyplot, figure, axes) with the 20 m x 20 m scene drawn: obstacles black, new obstacles gray."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(5.5, 5.5))
-    occ = sc.grid.occupied
-    ax.imshow(occ, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
+    ax.imshow(sc.grid.occupied, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
     for x, y in sc.new_obstacles:
         ax.add_patch(plt.Rectangle((x, y), 1, 1, color="0.6", zorder=2))
-    colors = {"hho": "tab:orange", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+    return plt, fig, ax
+
+
+def _static_figure(sc, results, out: Path) -> Figure:
+    plt, fig, ax = _scene_axes(sc)
     shown = set()
     for r in results:
         if r["success"] and r["method"] not in shown and r["path"]:
             p = np.asarray(r["path"]) + 0.5  # cell coordinates -> metres (1 m cells, origin 0)
-            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, color=colors.get(r["method"], "k"),
+            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, color=_COLORS.get(r["method"], "k"),
                     label=f"{METHOD_LABELS.get(r['method'], r['method'])} (seed {r['seed']})", zorder=3)
             shown.add(r["method"])
     ax.plot(*sc.start_world, "go", ms=8, label="start")
@@ -735,20 +742,11 @@ def _dynamic_reduce(items, results, out: Path, quick: bool) -> Section:
 
 
 def _dynamic_figure(sc, results, out: Path) -> Figure:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(5.5, 5.5))
-    ax.imshow(sc.grid.occupied, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
-    for x, y in sc.new_obstacles:
-        ax.add_patch(plt.Rectangle((x, y), 1, 1, color="0.55", zorder=2))
-    colors = {"hho": "tab:orange", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+    plt, fig, ax = _scene_axes(sc)
     for r in results:
         if r["scenario"] == "new+moving" and r["seed"] == 0 and r["path"]:
             p = np.asarray(r["path"]) + 0.5
-            ax.plot(p[:, 0], p[:, 1], "-", lw=1.6, color=colors.get(r["method"], "k"),
+            ax.plot(p[:, 0], p[:, 1], "-", lw=1.6, color=_COLORS.get(r["method"], "k"),
                     label=f"{METHOD_LABELS.get(r['method'], r['method'])}: "
                           f"{'goal' if r['success'] else r['reason']}", zorder=3)
     for x, y, vx, vy, rad in sc.moving_obstacles:
