@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'default_concave_library_text', 'detect_concave', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'select_subgoal', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -97,8 +97,18 @@ class Grid:
         """
         number of cells with the given state (FREE, OCCUPIED, UNKNOWN)
         """
+    def distance_field(self, unknown_is_free: bool = False) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 array [y, x]: distance (m) from each cell centre to the nearest blocked cell centre (0 on blocked
+        cells, inf when none is blocked). Unknown cells count as blocked unless unknown_is_free.
+        """
     def in_bounds(self, x: typing.Any, y: typing.Any) -> bool:
         ...
+    def inflate(self, radius_m: typing.Any, unknown_is_free: bool = False) -> Grid:
+        """
+        a NEW grid in which every free cell whose centre is closer than radius_m (m) to a blocked cell's boundary
+        (centre distance - resolution/2 < radius_m) is occupied; this grid is not modified
+        """
     def is_free(self, x: typing.Any, y: typing.Any, unknown_is_free: bool = False) -> bool:
         """
         True when cell (x, y) is inside the grid and free
@@ -755,14 +765,291 @@ class Xoshiro256:
         ...
     def uniform(self) -> float:
         ...
+class DistanceField:
+    """
+    Exact Euclidean distance field of a grid's blocked cells (Felzenszwalb-Huttenlocher).
+    Values are centre-to-centre distances in metres; clearance() subtracts resolution/2.
+    """
+    def __init__(self, grid: Grid, unknown_is_free: bool = False) -> None:
+        ...
+    def array(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 array [y, x]: centre distances, metres (inf when nothing is blocked)
+        """
+    def at(self, x: typing.SupportsInt | typing.SupportsIndex, y: typing.SupportsInt | typing.SupportsIndex) -> float:
+        """
+        centre distance of cell (x, y), m; 0 outside
+        """
+    def bilinear(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        centre distance at a world point, bilinear, m
+        """
+    def clearance(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        max(0, bilinear - resolution/2): clearance to a blocked cell boundary, m
+        """
+    def nearest(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        centre distance at a world point, nearest cell, m
+        """
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def resolution(self) -> float:
+        ...
+    @property
+    def width(self) -> int:
+        ...
+class DwaLimits:
+    """
+    Kinematic limits (m/s, rad/s, m/s^2, rad/s^2).
+    """
+    def __init__(self) -> None:
+        ...
+    def is_valid(self) -> bool:
+        ...
+    def validate(self) -> Status:
+        ...
+    @property
+    def max_accel(self) -> float:
+        ...
+    @max_accel.setter
+    def max_accel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        ...
+    @max_speed.setter
+    def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_yaw_accel(self) -> float:
+        ...
+    @max_yaw_accel.setter
+    def max_yaw_accel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_yaw_rate(self) -> float:
+        ...
+    @max_yaw_rate.setter
+    def max_yaw_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_speed(self) -> float:
+        ...
+    @min_speed.setter
+    def min_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DwaWeights:
+    """
+    Critic weights k1..k4.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def clearance(self) -> float:
+        ...
+    @clearance.setter
+    def clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading(self) -> float:
+        ...
+    @heading.setter
+    def heading(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def path(self) -> float:
+        ...
+    @path.setter
+    def path(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity(self) -> float:
+        ...
+    @velocity.setter
+    def velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DwaConfig:
+    """
+    Every parameter of the C++ DWA (see gridnav.DWAConfig).
+    """
+    limits: DwaLimits
+    unknown_is_free: bool
+    weights: DwaWeights
+    def __init__(self) -> None:
+        ...
+    def steps(self) -> int:
+        ...
+    def validate(self) -> Status:
+        ...
+    @property
+    def clearance_cap(self) -> float:
+        ...
+    @clearance_cap.setter
+    def clearance_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_tolerance(self) -> float:
+        ...
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k2_max(self) -> float:
+        ...
+    @k2_max.setter
+    def k2_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k2_min(self) -> float:
+        ...
+    @k2_min.setter
+    def k2_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lookahead(self) -> float:
+        ...
+    @lookahead.setter
+    def lookahead(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def predict_time(self) -> float:
+        ...
+    @predict_time.setter
+    def predict_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius(self) -> float:
+        ...
+    @robot_radius.setter
+    def robot_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_samples(self) -> int:
+        ...
+    @v_samples.setter
+    def v_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def w_samples(self) -> int:
+        ...
+    @w_samples.setter
+    def w_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def yaw_rate_share(self) -> float:
+        ...
+    @yaw_rate_share.setter
+    def yaw_rate_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DwaCommand:
+    """
+    Output of one DWA control cycle.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def candidates(self) -> int:
+        """
+        velocity pairs sampled
+        """
+    @property
+    def feasible(self) -> bool:
+        """
+        False when every candidate was rejected (v, w brake)
+        """
+    @property
+    def goal_reached(self) -> bool:
+        ...
+    @property
+    def heading_target(self) -> tuple[float, float]:
+        ...
+    @property
+    def k2(self) -> float:
+        """
+        clearance weight used
+        """
+    @property
+    def obstacle_distance(self) -> float:
+        """
+        w_do, m
+        """
+    @property
+    def rejections(self) -> dict:
+        """
+        dict reason -> number of rejected candidates
+        """
+    @property
+    def score(self) -> float:
+        """
+        g of the chosen candidate (normalised, weighted; higher is better)
+        """
+    @property
+    def scored(self) -> int:
+        """
+        candidates no critic rejected
+        """
+    @property
+    def subgoal_index(self) -> int:
+        ...
+    @property
+    def v(self) -> float:
+        """
+        linear speed, m/s
+        """
+    @property
+    def w(self) -> float:
+        """
+        yaw rate, rad/s
+        """
+class DwaPlanner:
+    """
+    The C++ DWA planner object (see gridnav.DWA).
+    """
+    @staticmethod
+    def adaptive_k2(v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, w_dl: typing.SupportsFloat | typing.SupportsIndex, w_do: typing.SupportsFloat | typing.SupportsIndex, k2_min: typing.SupportsFloat | typing.SupportsIndex, k2_max: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        ...
+    def __init__(self, config: DwaConfig, optimized: bool = True) -> None:
+        ...
+    def best_trajectory(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (N, 3) poses (x, y, theta) of the last chosen rollout
+        """
+    def candidate_table(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (n, 7): v, w, admissible, normalised heading/clearance/velocity/path scores of the last step
+        """
+    def step(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, gx: typing.SupportsFloat | typing.SupportsIndex, gy: typing.SupportsFloat | typing.SupportsIndex, grid: Grid, path: typing.Any, obstacles: typing.Any) -> DwaCommand:
+        ...
+    @property
+    def optimized(self) -> bool:
+        ...
 def _grid_from_cells(cells: typing.Annotated[numpy.typing.ArrayLike, numpy.uint8], resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, ox: typing.SupportsFloat | typing.SupportsIndex = 0.0, oy: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Grid:
     """
     Grid from a uint8 state array [y, x] (0 free, 1 occupied, 2 unknown).
+    """
+def clearance_exact(grid: Grid, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, max_m: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> float:
+    """
+    exact distance (m) from a world point to the nearest blocked cell square or the grid border, capped at max_m
     """
 def default_concave_library_text() -> str:
     ...
 def detect_concave(grid: Grid, library: ConcaveLibrary, window: typing.SupportsInt | typing.SupportsIndex, unknown_is_free: bool = False) -> numpy.typing.NDArray[numpy.bool]:
     ...
+def distance_to_polyline(x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, path: typing.Any) -> float:
+    ...
+def dynamic_window(v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, limits: DwaLimits, dt: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float, float]:
+    """
+    (v_min, v_max, w_min, w_max) of the dynamic window
+    """
 def escaping_energy(e0: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsInt | typing.SupportsIndex, iterations: typing.SupportsInt | typing.SupportsIndex, energy_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
     ...
 def jump_strength(r5: typing.SupportsFloat | typing.SupportsIndex, jump_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
@@ -799,6 +1086,10 @@ def parse_ros_map_yaml(data: bytes) -> tuple:
     """
 def path_metrics(xy: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], angle_tol_rad: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> PathMetrics:
     ...
+def rollout(x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex, steps: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    (steps, 3) poses of the exact constant-(v, w) arc at t = dt ... steps*dt
+    """
 def ros_image_to_grid(pixels: numpy.ndarray, resolution: typing.SupportsFloat | typing.SupportsIndex, origin: tuple, negate: bool, occupied_thresh: typing.SupportsFloat | typing.SupportsIndex, free_thresh: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'trinary', lethal_threshold: typing.SupportsInt | typing.SupportsIndex = 100) -> tuple:
     """
     map_server pixel -> occupancy conversion; returns (grid or None, int8 occupancy [y, x] (-1..100), message).
@@ -808,6 +1099,10 @@ def segment_blocked_cells(grid: Grid, x0: typing.SupportsFloat | typing.Supports
 def segment_blocked_length(grid: Grid, x0: typing.SupportsFloat | typing.SupportsIndex, y0: typing.SupportsFloat | typing.SupportsIndex, x1: typing.SupportsFloat | typing.SupportsIndex, y1: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> float:
     """
     length of the segment inside blocked cells (cells)
+    """
+def select_subgoal(path: typing.Any, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, grid: Grid, robot_radius: typing.SupportsFloat | typing.SupportsIndex, lookahead: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int]:
+    """
+    (x, y, segment) of the dynamic sub-goal (u rule) on the path for a robot at (x, y)
     """
 def swept_cells(dx: typing.SupportsInt | typing.SupportsIndex, dy: typing.SupportsInt | typing.SupportsIndex, closed: bool = True) -> numpy.typing.NDArray[numpy.int64]:
     ...
