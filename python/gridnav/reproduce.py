@@ -414,15 +414,8 @@ def _scene_axes(sc):
     return plt, fig, ax
 
 
-def _static_figure(sc, results, out: Path) -> Figure:
-    plt, fig, ax = _scene_axes(sc)
-    shown = set()
-    for r in results:
-        if r["success"] and r["method"] not in shown and r["path"]:
-            p = np.asarray(r["path"]) + 0.5  # cell coordinates -> metres (1 m cells, origin 0)
-            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, color=_COLORS.get(r["method"], "k"),
-                    label=f"{METHOD_LABELS.get(r['method'], r['method'])} (seed {r['seed']})", zorder=3)
-            shown.add(r["method"])
+def _finish_scene(plt, fig, ax, sc, out: Path, name: str, title: str, ncol: int) -> str:
+    """Draws start, goal and the moving discs (arrows: 4 s of motion), labels the axes, saves `name`."""
     ax.plot(*sc.start_world, "go", ms=8, label="start")
     ax.plot(*sc.goal_world, "r*", ms=12, label="goal")
     for x, y, vx, vy, rad in sc.moving_obstacles:
@@ -432,11 +425,24 @@ def _static_figure(sc, results, out: Path) -> Figure:
     ax.set_ylim(0, 20)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2, fontsize=7)
-    ax.set_title("static map: planned paths (gray: new obstacles, purple: moving)", fontsize=8)
-    name = "dwa_static.png"
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=ncol, fontsize=7)
+    ax.set_title(title, fontsize=8)
     fig.savefig(out / name, dpi=120, bbox_inches="tight")
     plt.close(fig)
+    return name
+
+
+def _static_figure(sc, results, out: Path) -> Figure:
+    plt, fig, ax = _scene_axes(sc)
+    shown = set()
+    for r in results:
+        if r["success"] and r["method"] not in shown and r["path"]:
+            p = np.asarray(r["path"]) + 0.5  # cell coordinates -> metres (1 m cells, origin 0)
+            ax.plot(p[:, 0], p[:, 1], "-o", ms=2.5, color=_COLORS.get(r["method"], "k"),
+                    label=f"{METHOD_LABELS.get(r['method'], r['method'])} (seed {r['seed']})", zorder=3)
+            shown.add(r["method"])
+    name = _finish_scene(plt, fig, ax, sc, out, "dwa_static.png",
+                         "static map: planned paths (gray: new obstacles, purple: moving)", ncol=2)
     return Figure(name, "Static map with the first successful path of each method; gray cells are the "
                         "dynamic experiment's new obstacles, purple discs the moving obstacles (arrows: 4 s).")
 
@@ -749,19 +755,7 @@ def _dynamic_figure(sc, results, out: Path) -> Figure:
             ax.plot(p[:, 0], p[:, 1], "-", lw=1.6, color=_COLORS.get(r["method"], "k"),
                     label=f"{METHOD_LABELS.get(r['method'], r['method'])}: "
                           f"{'goal' if r['success'] else r['reason']}", zorder=3)
-    for x, y, vx, vy, rad in sc.moving_obstacles:
-        ax.add_patch(plt.Circle((x, y), rad, color="tab:purple", alpha=0.6, zorder=4))
-        ax.arrow(x, y, 4 * vx, 4 * vy, width=0.05, color="tab:purple", zorder=4)
-    ax.plot(*sc.start_world, "go", ms=8)
-    ax.plot(*sc.goal_world, "r*", ms=12)
-    ax.set_xlim(0, 20)
-    ax.set_ylim(0, 20)
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=1, fontsize=7)
-    ax.set_title("new obstacles (gray) + moving discs (purple, start positions): driven trajectories", fontsize=8)
-    name = "dwa_dynamic.png"
-    fig.savefig(out / name, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    name = _finish_scene(plt, fig, ax, sc, out, "dwa_dynamic.png",
+                         "new obstacles (gray) + moving discs (purple, start positions): driven trajectories", ncol=1)
     return Figure(name, "Driven trajectories in the scene with new obstacles (gray) and moving discs (purple, "
                         "at their start positions; arrows: 4 s of motion).")
