@@ -312,24 +312,40 @@ bool PathDistanceCritic::prepare(const CriticContext& ctx) {
   // Exact pruning: every scored pose lies within R of the robot, so its distance to the path is at most
   // D0 + R (D0 = robot-to-path distance); a segment farther than D0 + 2R from the robot cannot be closest.
   const double R = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time;
-  const double d0 = distance_to_polyline(pos, ctx.path, ctx.path_size);
+  int seg = 0;
+  const double d0 = distance_to_polyline(pos, ctx.path, ctx.path_size, &seg);
   const double lim2 = (d0 + 2.0 * R + 1e-9) * (d0 + 2.0 * R + 1e-9);
   bound_ = d0 + R + 1e-9;
+  // Only the path AHEAD of the robot counts: the polyline from the robot's projection P on its closest
+  // segment to the goal. Measured against the whole polyline, a rollout driving back along the path already
+  // travelled scored as well as one driving forward, so once the robot had turned at a tight bend it kept
+  // driving back to the start (stuck). Poses behind P now score their distance to P. d0 = |pos - P|, so
+  // the bound D0 + R is unchanged.
+  {
+    const Point2 a = ctx.path[seg], b = ctx.path[seg + 1];
+    const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+    const double t0 = l2 > 0.0 ? clampd(((pos.x - a.x) * ex + (pos.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+    ahead_.clear();
+    ahead_.push_back(Point2{a.x + t0 * ex, a.y + t0 * ey});
+    for (int i = seg + 1; i < ctx.path_size; ++i) ahead_.push_back(ctx.path[i]);
+  }
+  const Point2* path = ahead_.data();
+  const int path_size = static_cast<int>(ahead_.size());
   // Walk the path merging runs whose interior vertices lie within kPathTolerance of the chord (straight
   // and nearly straight runs become one segment; distances change by at most 1 mm).
   constexpr double kPathTolerance = 1e-3;
   int ia = 0;
   int ib = 1;
-  while (ib < ctx.path_size) {
+  while (ib < path_size) {
     int end = ib;
-    while (end + 1 < ctx.path_size) {
-      const Point2 a = ctx.path[ia], n = ctx.path[end + 1];
+    while (end + 1 < path_size) {
+      const Point2 a = path[ia], n = path[end + 1];
       bool ok = true;
-      for (int k = ia + 1; k <= end && ok; ++k) ok = seg_dist2(ctx.path[k].x, ctx.path[k].y, a, n) <= kPathTolerance * kPathTolerance;
+      for (int k = ia + 1; k <= end && ok; ++k) ok = seg_dist2(path[k].x, path[k].y, a, n) <= kPathTolerance * kPathTolerance;
       if (!ok) break;
       ++end;
     }
-    const Point2 a = ctx.path[ia], b = ctx.path[end];
+    const Point2 a = path[ia], b = path[end];
     if (seg_dist2(pos.x, pos.y, a, b) <= lim2) {
       local_.push_back(a);
       local_.push_back(b);

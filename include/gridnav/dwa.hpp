@@ -205,8 +205,9 @@ class VelocityCritic : public TrajectoryCritic {
 };
 
 /// Path distance (paper's dynamic(x, y)): omega = (l1 + ... + l5) / 5, the mean distance from five
-/// equidistant rollout poses (t = T/5, 2T/5, ..., T) to the closest point of the global path polyline.
-/// prepare() drops collinear vertices and keeps only the segments that can be closest (exact pruning).
+/// equidistant rollout poses (t = T/5, 2T/5, ..., T) to the closest point of the global path polyline
+/// AHEAD of the robot (from its projection on the closest segment to the goal; the part already travelled
+/// does not count, so driving back along the path is penalised). prepare() drops collinear vertices and keeps only the segments that can be closest (exact pruning).
 class PathDistanceCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "path"; }
@@ -216,6 +217,7 @@ class PathDistanceCritic : public TrajectoryCritic {
  private:
   double bound_ = 1.0;
   std::vector<Point2> local_;   // pruned polyline pieces as segment pairs (a0, b0, a1, b1, ...)
+  std::vector<Point2> ahead_;   // path from the robot's projection to the goal (buffer reused per cycle)
 };
 
 /// Tally of rejected candidates for one reason.

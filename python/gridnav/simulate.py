@@ -277,7 +277,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     planner = global_planner if global_planner is not None else _global_planner(method, seed)
     inflate_m = config.robot_radius + inflation_m
     t0 = time.perf_counter()
-    path, global_expansions, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), config.robot_radius)
+    path, global_expansions, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), inflate_m)
     compute = time.perf_counter() - t0
     empty = np.zeros((0, 2))
     dt = config.dt
@@ -311,7 +311,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                 if _path_blocked(inflated, path, seg):
                     t1 = time.perf_counter()
                     new_path, _, inflated = _plan(planner, known, inflate_m, (state[0], state[1]), (gx, gy),
-                                                   config.robot_radius)
+                                                   inflate_m)
                     compute += time.perf_counter() - t1
                     replans += 1
                     if new_path is not None:

@@ -156,6 +156,34 @@ TEST(Critics, VelocityAndPathDistance) {
   EXPECT_FALSE(pd.prepare(ctx));
 }
 
+TEST(DwaCritics, PathDistanceCountsOnlyThePathAhead) {
+  // Robot at (5, 0) on the path (0,0)-(5,0)-(10,0). Driving back along the travelled part must cost more
+  // than driving forward along the part ahead (the whole polyline scored both 0: the robot drove back).
+  DwaConfig c;
+  CriticContext ctx;
+  ctx.config = &c;
+  Point2 path[3] = {{0, 0}, {5, 0}, {10, 0}};
+  ctx.path = path;
+  ctx.path_size = 3;
+  ctx.state = {5, 0, 0, 0, 0};
+  PathDistanceCritic pd;
+  ASSERT_TRUE(pd.prepare(ctx));
+  std::vector<Pose2> fwd(10), back(10);
+  for (int i = 0; i < 10; ++i) {
+    fwd[i] = Pose2{5.0 + 0.1 * (i + 1), 0.0, 0.0};
+    back[i] = Pose2{5.0 - 0.1 * (i + 1), 0.0, 3.14159};
+  }
+  EXPECT_NEAR(pd.score({0.1, 0, 0.1, fwd.data(), 10}), 0.0, 1e-12);
+  // poses behind the robot's projection score their distance to it: 0.2, 0.4, 0.6, 0.8, 1.0
+  EXPECT_NEAR(pd.score({0.1, 0, 0.1, back.data(), 10}), 0.6, 1e-12);
+  // mid-segment projection: robot at (2, 0.5) -> P = (2, 0); a pose at (1, 0) is 1 m behind P
+  ctx.state = {2, 0.5, 0, 0, 0};
+  ASSERT_TRUE(pd.prepare(ctx));
+  std::vector<Pose2> one(5, Pose2{1.0, 0.0, 0.0});
+  EXPECT_NEAR(pd.score({0.1, 0, 0.1, one.data(), 5}), 1.0, 1e-12);
+  EXPECT_LE(pd.score({0.1, 0, 0.1, one.data(), 5}), pd.cost_bound());
+}
+
 TEST(Dwa, StepRejectsBadInputAndReachesGoalInOpenSpace) {
   Grid g(20, 20, 0.5);
   Dwa dwa;
