@@ -175,7 +175,8 @@ def _repair(cells: np.ndarray, inflated: _core.Grid, known: _core.Grid, radius: 
 
 def _plan(planner: Any, known: _core.Grid, inflate_m: float, start_xy, goal_xy, robot_radius: float = 0.0):
     """Plans on the known grid inflated by inflate_m (the start and goal cells are kept free); long moves
-    that graze obstacles closer than robot_radius are repaired (see _repair). Returns (world path or None,
+    that graze obstacles closer than robot_radius are repaired (see _repair; simulate() passes the inflated
+    radius inflate_m, the clearance the path is planned for, since 1 m cells are not inflated at all). Returns (world path or None,
     the planner's expansions, the inflated grid)."""
     inflated = known.inflate(inflate_m)
     s, g = known.world_to_cell(*start_xy), known.world_to_cell(*goal_xy)

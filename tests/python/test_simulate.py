@@ -148,5 +148,6 @@ def test_long_moves_keep_the_inflated_clearance():
     # simulate() repairs with the inflated radius: every segment of its global path keeps 0.4 m
     r = gridnav.simulate(g, (7.5, 13.5, 0.0), (18.5, 1.5), method="optimized-dwa", obstacles=0, max_time_s=1.0)
     p = r.global_path
-    for a, b in zip(p[1:-2], p[2:-1]):
+    assert len(p) > 2
+    for a, b in zip(p[:-1], p[1:]):  # start and goal are cell centres; the first move is the knight move
         assert _segment_clear(g, a, b, 0.4 - 1e-9)
