@@ -175,7 +175,8 @@ def _repair(cells: np.ndarray, inflated: _core.Grid, known: _core.Grid, radius: 
 
 def _plan(planner: Any, known: _core.Grid, inflate_m: float, start_xy, goal_xy, robot_radius: float = 0.0):
     """Plans on the known grid inflated by inflate_m (the start and goal cells are kept free); long moves
-    that graze obstacles closer than robot_radius are repaired (see _repair). Returns (world path or None,
+    that graze obstacles closer than robot_radius are repaired (see _repair; simulate() passes the inflated
+    radius inflate_m, the clearance the path is planned for, since 1 m cells are not inflated at all). Returns (world path or None,
     the planner's expansions, the inflated grid)."""
     inflated = known.inflate(inflate_m)
     s, g = known.world_to_cell(*start_xy), known.world_to_cell(*goal_xy)
@@ -277,7 +278,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     planner = global_planner if global_planner is not None else _global_planner(method, seed)
     inflate_m = config.robot_radius + inflation_m
     t0 = time.perf_counter()
-    path, global_expansions, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), config.robot_radius)
+    path, global_expansions, inflated = _plan(planner, known, inflate_m, (sx, sy), (gx, gy), inflate_m)
     compute = time.perf_counter() - t0
     empty = np.zeros((0, 2))
     dt = config.dt
@@ -311,7 +312,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                 if _path_blocked(inflated, path, seg):
                     t1 = time.perf_counter()
                     new_path, _, inflated = _plan(planner, known, inflate_m, (state[0], state[1]), (gx, gy),
-                                                   config.robot_radius)
+                                                   inflate_m)
                     compute += time.perf_counter() - t1
                     replans += 1
                     if new_path is not None:
