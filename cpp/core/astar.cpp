@@ -108,12 +108,6 @@ struct MaskPenalty {
   }
 };
 
-// Max-heap order (std::push_heap): true when a has LOWER priority than b. Ties on f go to larger g.
-struct HeapLess {
-  bool operator()(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) const {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
-  }
-};
 
 }  // namespace
 
@@ -392,13 +386,14 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
 // without a data-dependent branch (the compiler picks the smaller child with conditional moves).
 namespace {
 constexpr std::size_t kArity = GRIDNAV_HEAP_ARITY;
-#if defined(__SIZEOF_INT128__)
+#if defined(__SIZEOF_INT128__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+// The 16-byte entry {index, gkey, f} read as one little-endian 128-bit integer is
+// (bits(f) << 64) | (gkey << 32) | index: smaller f, then larger g (gkey = ~bits(float(g))), then smaller index.
 using HeapKey = unsigned __int128;
 inline HeapKey heap_key(const AStarPlanner::HeapEntry& e) {
-  std::uint64_t fb, gb;
-  std::memcpy(&fb, &e.f, sizeof fb);
-  std::memcpy(&gb, &e.g, sizeof gb);
-  return (static_cast<unsigned __int128>(fb) << 64) | static_cast<std::uint64_t>(~gb);
+  HeapKey k;
+  std::memcpy(&k, &e, sizeof k);
+  return k;
 }
 inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) {
   return heap_key(a) < heap_key(b);
@@ -406,14 +401,39 @@ inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::He
 #else
 // Without a 128-bit integer: the same order as a small struct.
 struct HeapKey {
-  double f, g;
-  bool operator<(const HeapKey& o) const { return f < o.f || (f == o.f && g > o.g); }
+  double f;
+  std::uint64_t low;  // (gkey << 32) | index
+  bool operator<(const HeapKey& o) const { return f < o.f || (f == o.f && low < o.low); }
 };
-inline HeapKey heap_key(const AStarPlanner::HeapEntry& e) { return HeapKey{e.f, e.g}; }
+inline HeapKey heap_key(const AStarPlanner::HeapEntry& e) {
+  return HeapKey{e.f, (static_cast<std::uint64_t>(e.gkey) << 32) | e.index};
+}
 inline bool heap_before(const AStarPlanner::HeapEntry& a, const AStarPlanner::HeapEntry& b) {
   return heap_key(a) < heap_key(b);
 }
 #endif
+static_assert(sizeof(AStarPlanner::HeapEntry) == 16, "HeapEntry must stay 16 bytes (the 128-bit key)");
+/// ~bits(float(g)): g >= 0, so the float's bit pattern orders like g (rounding is monotone).
+inline std::uint32_t g_key(double g) {
+  const float gf = static_cast<float>(g);
+  std::uint32_t b;
+  std::memcpy(&b, &gf, sizeof b);
+  return ~b;
+}
+/// n / d for 32-bit n by one multiply-high: c = ceil(2^64 / d) (Lemire, Kaser, Kurz 2019, "Faster remainder
+/// by direct computation", exact for every 32-bit n and d).
+struct FastDiv {
+  explicit FastDiv(std::uint32_t d) : d_(d), c_(~std::uint64_t{0} / d + 1u) {}
+  std::uint32_t operator()(std::uint32_t n) const {
+#if defined(__SIZEOF_INT128__)
+    return static_cast<std::uint32_t>((static_cast<unsigned __int128>(c_) * n) >> 64);
+#else
+    return n / d_;
+#endif
+  }
+  std::uint32_t d_;
+  std::uint64_t c_;
+};
 }  // namespace
 
 inline void AStarPlanner::heap_push(const HeapEntry& e) {
@@ -497,14 +517,17 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   nodes[s].g = 0.0;
   nodes[s].stamp = open_stamp;
   nodes[s].info = (nodes[s].info & kMoveBits) | kNoParent;
-  heap_push({w(start.x, start.y) * h(start.x, start.y), 0.0, s, start.y});
+  heap_push({s, g_key(0.0), w(start.x, start.y) * h(start.x, start.y)});
   std::uint64_t expansions = 0;
   bool reached = false;
-  // 2. Pop the best entry; skip stale duplicates (lazy deletion) and closed nodes.
+  const FastDiv div_pw(static_cast<std::uint32_t>(pw));
+  // 2. Pop the best entry; skip closed nodes. A stale duplicate (pushed with a larger g) can only come off
+  // before its node's fresh entry when both have the same f (rounding): the node is then expanded with its
+  // current (best) g and closed, and the fresh entry is skipped as closed (lazy deletion).
   while (!heap_.empty()) {
     const HeapEntry e = heap_pop();
     NodeState& cur = nodes[e.index];
-    if (cur.stamp == closed_stamp || e.g > cur.g) continue;
+    if (cur.stamp == closed_stamp) continue;
     cur.stamp = closed_stamp;
     if (e.index == gidx) {
       reached = true;
@@ -521,7 +544,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       break;
     }
     ++expansions;
-    const int cy = e.y, cx = static_cast<int>(e.index - (cy + pad) * pw) - pad;
+    const int cy = static_cast<int>(div_pw(e.index)) - pad, cx = static_cast<int>(e.index - (cy + pad) * pw) - pad;
     const double g = cur.g;
     // 4. Relax every legal move (the cell's mask: swept cells were checked in prepare()), in move order.
     for (std::uint32_t mm = cur.info & kMoveBits; mm != 0; mm &= mm - 1) {
@@ -535,7 +558,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       nq.stamp = open_stamp;
       nq.info = (nq.info & kMoveBits) | (static_cast<std::uint32_t>(m) << kParentShift);
       const int qx = cx + mdx[m], qy = cy + mdy[m];
-      heap_push({ng + w(qx, qy) * h(qx, qy) + pen(qx, qy), ng, q, qy});
+      heap_push({q, g_key(ng), ng + w(qx, qy) * h(qx, qy) + pen(qx, qy)});
     }
   }
   out.expansions = expansions;

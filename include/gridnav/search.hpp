@@ -118,17 +118,17 @@ class AStarPlanner {
 
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
-  /// Pre-sizes the open list to `entries` (24 bytes each) so that queries whose open list stays below it
+  /// Pre-sizes the open list to `entries` (16 bytes each) so that queries whose open list stays below it
   /// never allocate (the open list otherwise grows to its high-water mark; lazy deletion: <= one entry per
   /// relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
   void reserve_open_list(std::size_t entries) { heap_.reserve(entries); }
 
-  /// One open-list entry (public for the implementation's heap).
+  /// One open-list entry (public for the implementation's heap), 16 bytes: four children per cache line.
+  /// Read as one little-endian 128-bit integer it is the heap key (f, then larger g, then index).
   struct HeapEntry {
+    std::uint32_t index;  ///< padded cell index (the row is recovered by a multiply-high division)
+    std::uint32_t gkey;   ///< ~bits(float(g)) when pushed: ties on f go to larger g (to float precision)
     double f;             ///< g + w * h + penalty, the heap key
-    double g;             ///< g when pushed: ties on f go to larger g; a smaller node g marks the entry stale
-    std::uint32_t index;  ///< padded cell index
-    std::int32_t y;       ///< row of the cell (saves a division per expansion)
   };
   /// Per-cell search state (16 bytes).
   struct NodeState {

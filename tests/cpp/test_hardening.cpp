@@ -14,7 +14,7 @@ using namespace gridnav;
 
 TEST(Hardening, StateLayoutIsSixteenBytesPerCell) {
   static_assert(sizeof(AStarPlanner::NodeState) == 16, "per-cell search state must stay 16 bytes");
-  EXPECT_EQ(sizeof(AStarPlanner::HeapEntry), 24u);
+  EXPECT_EQ(sizeof(AStarPlanner::HeapEntry), 16u);
   Grid g(100, 50);
   AStarPlanner p;
   ASSERT_TRUE(p.plan(g, {0, 0}, {99, 49}).found());
