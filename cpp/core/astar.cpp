@@ -514,6 +514,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   const auto t0 = std::chrono::steady_clock::now();
 
   heap_.clear();
+  stack_.clear();
   nodes[s].g = 0.0;
   nodes[s].stamp = open_stamp;
   nodes[s].info = (nodes[s].info & kMoveBits) | kNoParent;
@@ -524,8 +525,16 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   // 2. Pop the best entry; skip closed nodes. A stale duplicate (pushed with a larger g) can only come off
   // before its node's fresh entry when both have the same f (rounding): the node is then expanded with its
   // current (best) g and closed, and the fresh entry is skipped as closed (lazy deletion).
-  while (!heap_.empty()) {
-    const HeapEntry e = heap_pop();
+  // The stack holds entries that were better than the node being expanded, best on top; the next entry is
+  // the better of its top and the heap's top, so the pop order is exactly the heap's order.
+  while (!heap_.empty() || !stack_.empty()) {
+    HeapEntry e;
+    if (!stack_.empty() && (heap_.empty() || heap_before(stack_.back(), heap_.front()))) {
+      e = stack_.back();
+      stack_.pop_back();
+    } else {
+      e = heap_pop();
+    }
     NodeState& cur = nodes[e.index];
     if (cur.stamp == closed_stamp) continue;
     cur.stamp = closed_stamp;
@@ -546,6 +555,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
     ++expansions;
     const int cy = static_cast<int>(div_pw(e.index)) - pad, cx = static_cast<int>(e.index - (cy + pad) * pw) - pad;
     const double g = cur.g;
+    HeapKey bound = heap_key(e);  // a successor better than this goes on the stack (keeps it sorted)
     // 4. Relax every legal move (the cell's mask: swept cells were checked in prepare()), in move order.
     for (std::uint32_t mm = cur.info & kMoveBits; mm != 0; mm &= mm - 1) {
       const int m = lowest_bit(mm);
@@ -558,7 +568,14 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       nq.stamp = open_stamp;
       nq.info = (nq.info & kMoveBits) | (static_cast<std::uint32_t>(m) << kParentShift);
       const int qx = cx + mdx[m], qy = cy + mdy[m];
-      heap_push({q, g_key(ng), ng + w(qx, qy) * h(qx, qy) + pen(qx, qy)});
+      const HeapEntry ne{q, g_key(ng), ng + w(qx, qy) * h(qx, qy) + pen(qx, qy)};
+      const HeapKey kn = heap_key(ne);
+      if (kn < bound) {
+        stack_.push_back(ne);
+        bound = kn;
+      } else {
+        heap_push(ne);
+      }
     }
   }
   out.expansions = expansions;

@@ -161,6 +161,9 @@ class AStarPlanner {
   std::vector<std::uint8_t> band_;       // (2 radius + 1) padded rows of blocked bytes (prepare())
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;
+  // Entries better (in heap order) than the node whose expansion pushed them, kept sorted (best on top):
+  // popped without a heap sift (e.g. successors with the parent's f and a larger g).
+  std::vector<HeapEntry> stack_;
   std::vector<double> weight_table_;  // L(d) per |d| (DynamicX), reused across queries
   std::uint32_t search_ = 0;
 };
