@@ -482,9 +482,15 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
         }
       }
     }
-    if (!(kc < klast)) break;
     h[i] = h[c];
     i = c;
+  }
+  // Bottom-up: the hole went down to a leaf along the smaller children; sift `last` up from there.
+  while (i > 0) {
+    const std::size_t p = (i - 1) / kArity;
+    if (!(klast < heap_key(h[p]))) break;
+    h[i] = h[p];
+    i = p;
   }
   h[i] = last;
   return top;
