@@ -188,7 +188,8 @@ Status AStarPlanner::set_params(const SearchParams& params) {
 }
 
 std::size_t AStarPlanner::state_bytes() const {
-  return nodes_.capacity() * sizeof(NodeState) + heap_.capacity() * sizeof(HeapEntry) + band_.capacity() +
+  return nodes_.capacity() * sizeof(NodeState) + (heap_.capacity() + stack_.capacity()) * sizeof(HeapEntry) +
+         band_.capacity() +
          mask_row_.capacity() * sizeof(std::uint32_t);
 }
 

@@ -118,10 +118,13 @@ class AStarPlanner {
 
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
-  /// Pre-sizes the open list to `entries` (16 bytes each) so that queries whose open list stays below it
-  /// never allocate (the open list otherwise grows to its high-water mark; lazy deletion: <= one entry per
-  /// relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
-  void reserve_open_list(std::size_t entries) { heap_.reserve(entries); }
+  /// Pre-sizes the open list (heap and stack, `entries` of 16 bytes each) so that queries whose open list
+  /// stays below it never allocate (the open list otherwise grows to its high-water mark; lazy deletion:
+  /// <= one entry per relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
+  void reserve_open_list(std::size_t entries) {
+    heap_.reserve(entries);
+    stack_.reserve(entries);
+  }
 
   /// One open-list entry (public for the implementation's heap), 16 bytes: four children per cache line.
   /// Read as one little-endian 128-bit integer it is the heap key (f, then larger g, then index).
