@@ -118,17 +118,20 @@ class AStarPlanner {
 
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
-  /// Pre-sizes the open list to `entries` (24 bytes each) so that queries whose open list stays below it
-  /// never allocate (the open list otherwise grows to its high-water mark; lazy deletion: <= one entry per
-  /// relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
-  void reserve_open_list(std::size_t entries) { heap_.reserve(entries); }
+  /// Pre-sizes the open list (heap and stack, `entries` of 16 bytes each) so that queries whose open list
+  /// stays below it never allocate (the open list otherwise grows to its high-water mark; lazy deletion:
+  /// <= one entry per relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
+  void reserve_open_list(std::size_t entries) {
+    heap_.reserve(entries);
+    stack_.reserve(entries);
+  }
 
-  /// One open-list entry (public for the implementation's heap).
+  /// One open-list entry (public for the implementation's heap), 16 bytes: four children per cache line.
+  /// Read as one little-endian 128-bit integer it is the heap key (f, then larger g, then index).
   struct HeapEntry {
+    std::uint32_t index;  ///< padded cell index (the row is recovered by a multiply-high division)
+    std::uint32_t gkey;   ///< ~bits(float(g)) when pushed: ties on f go to larger g (to float precision)
     double f;             ///< g + w * h + penalty, the heap key
-    double g;             ///< g when pushed: ties on f go to larger g; a smaller node g marks the entry stale
-    std::uint32_t index;  ///< padded cell index
-    std::int32_t y;       ///< row of the cell (saves a division per expansion)
   };
   /// Per-cell search state (16 bytes).
   struct NodeState {
@@ -161,6 +164,9 @@ class AStarPlanner {
   std::vector<std::uint8_t> band_;       // (2 radius + 1) padded rows of blocked bytes (prepare())
   std::vector<NodeState> nodes_;
   std::vector<HeapEntry> heap_;
+  // Entries better (in heap order) than the node whose expansion pushed them, kept sorted (best on top):
+  // popped without a heap sift (e.g. successors with the parent's f and a larger g).
+  std::vector<HeapEntry> stack_;
   std::vector<double> weight_table_;  // L(d) per |d| (DynamicX), reused across queries
   std::uint32_t search_ = 0;
 };
