@@ -67,7 +67,7 @@ int main() {
   params.weight_mode = gridnav::WeightMode::DynamicX;  // L(d) = 1 + beta ln(1 + d_x / D_x)
   params.beta = 0.5;
   gridnav::AStarPlanner planner(params);
-  planner.reserve_open_list(2 * kW * kH);  // 24 KB: well above this map's high-water mark (measured ~300)
+  planner.reserve_open_list(2 * kW * kH);  // 32 KB (heap + stack, 16 B entries): well above this map's high-water mark (measured ~300)
   gridnav::PlanResult result;
   result.path.reserve(kW * kH);
   result.message.reserve(256);

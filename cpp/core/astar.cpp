@@ -19,6 +19,7 @@ constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr std::uint32_t kMoveBits = (1u << 24) - 1u;  // NodeState::info: legal-move mask
 constexpr int kParentShift = 24;                      // NodeState::info: parent move index above the mask
 constexpr std::uint32_t kNoParent = 31u << kParentShift;
+constexpr std::uint32_t kInStack = ~std::uint32_t{0};  // pos_: the node's entry is on the stack
 
 inline int lowest_bit(std::uint32_t v) {
 #if defined(__GNUC__) || defined(__clang__)
@@ -188,8 +189,8 @@ Status AStarPlanner::set_params(const SearchParams& params) {
 }
 
 std::size_t AStarPlanner::state_bytes() const {
-  return nodes_.capacity() * sizeof(NodeState) + (heap_.capacity() + stack_.capacity()) * sizeof(HeapEntry) +
-         band_.capacity() +
+  return nodes_.capacity() * sizeof(NodeState) + pos_.capacity() * sizeof(std::uint32_t) +
+         (heap_.capacity() + stack_.capacity()) * sizeof(HeapEntry) + band_.capacity() +
          mask_row_.capacity() * sizeof(std::uint32_t);
 }
 
@@ -208,6 +209,7 @@ void AStarPlanner::prepare(const Grid& grid) {
   if (!same_shape) {
     // Node state survives revisions of the same shape (stamps keep it valid); reallocate on shape change.
     nodes_.assign(n, NodeState{0.0, 0u, 0u});
+    pos_.assign(n, kInStack);
     search_ = 0;
   }
   move_off_.clear();
@@ -437,17 +439,24 @@ struct FastDiv {
 };
 }  // namespace
 
-inline void AStarPlanner::heap_push(const HeapEntry& e) {
-  heap_.push_back(e);
+inline void AStarPlanner::heap_sift_up(std::size_t i, const HeapEntry& e) {
   HeapEntry* h = heap_.data();
-  std::size_t i = heap_.size() - 1;
+  std::uint32_t* pos = pos_.data();
+  const HeapKey ke = heap_key(e);
   while (i > 0) {
     const std::size_t p = (i - 1) / kArity;
-    if (!heap_before(e, h[p])) break;
+    if (!(ke < heap_key(h[p]))) break;
     h[i] = h[p];
+    pos[h[i].index] = static_cast<std::uint32_t>(i);
     i = p;
   }
   h[i] = e;
+  pos[e.index] = static_cast<std::uint32_t>(i);
+}
+
+inline void AStarPlanner::heap_push(const HeapEntry& e) {
+  heap_.push_back(e);
+  heap_sift_up(heap_.size() - 1, e);
 }
 
 inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
@@ -484,6 +493,7 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
       }
     }
     h[i] = h[c];
+    pos_[h[i].index] = static_cast<std::uint32_t>(i);
     i = c;
   }
   // Bottom-up: the hole went down to a leaf along the smaller children; sift `last` up from there.
@@ -491,9 +501,11 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
     const std::size_t p = (i - 1) / kArity;
     if (!(klast < heap_key(h[p]))) break;
     h[i] = h[p];
+    pos_[h[i].index] = static_cast<std::uint32_t>(i);
     i = p;
   }
   h[i] = last;
+  pos_[last.index] = static_cast<std::uint32_t>(i);
   return top;
 }
 
@@ -512,6 +524,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   auto pidx = [&](int x, int y) { return static_cast<std::uint32_t>((y + pad) * pw + (x + pad)); };
   const std::uint32_t s = pidx(start.x, start.y), gidx = pidx(goal.x, goal.y);
   NodeState* nodes = nodes_.data();
+  std::uint32_t* pos = pos_.data();
   const std::int32_t* moff = move_off_.data();
   const double* mcost = move_cost_.data();
   const std::int32_t* mdx = move_dx_.data();
@@ -529,11 +542,13 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   std::uint64_t expansions = 0;
   bool reached = false;
   const FastDiv div_pw(static_cast<std::uint32_t>(pw));
-  // 2. Pop the best entry; skip closed nodes. A stale duplicate (pushed with a larger g) can only come off
-  // before its node's fresh entry when both have the same f (rounding): the node is then expanded with its
-  // current (best) g and closed, and the fresh entry is skipped as closed (lazy deletion).
+  // 2. Pop the best entry; skip closed nodes. An open node whose entry is in the heap gets a better g by
+  // decrease-key (pos_ tracks every heap entry's slot), so the heap never holds two entries of one node.
   // The stack holds entries that were better than the node being expanded, best on top; the next entry is
-  // the better of its top and the heap's top, so the pop order is exactly the heap's order.
+  // the better of its top and the heap's top, so the pop order is exactly the heap's order. A node whose
+  // entry is on the stack (pos_ = kInStack) and that gets a better g is pushed again (lazy deletion): its
+  // stale entry has a larger key, so it comes off after the fresh one and is skipped as closed (or, when
+  // both f are equal by rounding, the node is expanded once, with its current best g, either way).
   while (!heap_.empty() || !stack_.empty()) {
     HeapEntry e;
     if (!stack_.empty() && (heap_.empty() || heap_before(stack_.back(), heap_.front()))) {
@@ -570,15 +585,21 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       NodeState& nq = nodes[q];
       if (nq.stamp == closed_stamp) continue;
       const double ng = g + mcost[m];
-      if (nq.stamp == open_stamp && ng >= nq.g) continue;
+      const bool was_open = nq.stamp == open_stamp;
+      if (was_open && ng >= nq.g) continue;
       nq.g = ng;
       nq.stamp = open_stamp;
       nq.info = (nq.info & kMoveBits) | (static_cast<std::uint32_t>(m) << kParentShift);
       const int qx = cx + mdx[m], qy = cy + mdy[m];
       const HeapEntry ne{q, g_key(ng), ng + w(qx, qy) * h(qx, qy) + pen(qx, qy)};
+      if (was_open && pos[q] != kInStack) {
+        heap_sift_up(pos[q], ne);  // decrease-key: the node's entry is in the heap (its key only gets smaller)
+        continue;
+      }
       const HeapKey kn = heap_key(ne);
       if (kn < bound) {
         stack_.push_back(ne);
+        pos[q] = kInStack;
         bound = kn;
       } else {
         heap_push(ne);

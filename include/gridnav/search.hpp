@@ -119,8 +119,9 @@ class AStarPlanner {
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
   /// Pre-sizes the open list (heap and stack, `entries` of 16 bytes each) so that queries whose open list
-  /// stays below it never allocate (the open list otherwise grows to its high-water mark; lazy deletion:
-  /// <= one entry per relaxation). The per-cell buffers are sized by the first plan() on a grid of a given shape.
+  /// stays below it never allocate (the open list otherwise grows to its high-water mark: one heap entry per
+  /// open node, decrease-key, plus re-pushed stack entries). The per-cell buffers are sized by the first
+  /// plan() on a grid of a given shape.
   void reserve_open_list(std::size_t entries) {
     heap_.reserve(entries);
     stack_.reserve(entries);
@@ -147,6 +148,7 @@ class AStarPlanner {
   void run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w, const P& pen);
   void prepare(const Grid& grid);
   void heap_push(const HeapEntry& e);
+  void heap_sift_up(std::size_t i, const HeapEntry& e);
   HeapEntry heap_pop();
 
   SearchParams params_;
@@ -163,6 +165,9 @@ class AStarPlanner {
   std::vector<std::uint32_t> mask_row_;  // scratch row for the legal-move masks (prepare())
   std::vector<std::uint8_t> band_;       // (2 radius + 1) padded rows of blocked bytes (prepare())
   std::vector<NodeState> nodes_;
+  // Heap position of each open node's entry (decrease-key), or kInStack when its entry is on stack_.
+  // Valid only for nodes whose stamp marks them open in the current search.
+  std::vector<std::uint32_t> pos_;
   std::vector<HeapEntry> heap_;
   // Entries better (in heap order) than the node whose expansion pushed them, kept sorted (best on top):
   // popped without a heap sift (e.g. successors with the parent's f and a larger g).

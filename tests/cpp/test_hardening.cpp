@@ -12,15 +12,16 @@
 
 using namespace gridnav;
 
-TEST(Hardening, StateLayoutIsSixteenBytesPerCell) {
+TEST(Hardening, StateLayoutIsTwentyBytesPerCell) {
   static_assert(sizeof(AStarPlanner::NodeState) == 16, "per-cell search state must stay 16 bytes");
   EXPECT_EQ(sizeof(AStarPlanner::HeapEntry), 16u);
   Grid g(100, 50);
   AStarPlanner p;
   ASSERT_TRUE(p.plan(g, {0, 0}, {99, 49}).found());
   const std::size_t padded = 102u * 52u;  // radius-1 border
-  EXPECT_GE(p.state_bytes(), padded * 16u);  // NodeState per padded cell, nothing else per cell
-  EXPECT_LE(p.state_bytes(), padded * 16u + 24u * 100u * 50u * 8u);
+  // NodeState (16 B) + heap position (4 B) per padded cell, nothing else per cell.
+  EXPECT_GE(p.state_bytes(), padded * 20u);
+  EXPECT_LE(p.state_bytes(), padded * 20u + 24u * 100u * 50u * 8u);
 }
 
 TEST(Hardening, MaxExpansionsStopsExactly) {
