@@ -67,9 +67,10 @@ struct ManhattanH {
 };
 struct OctileH {
   int gx, gy;
+  double d;  // diagonal cost - 1 (the search's diagonal cost: AStarPlanner::diag_cost_)
   double operator()(int x, int y) const {
     const int dx = std::abs(x - gx), dy = std::abs(y - gy);
-    return dx > dy ? dx + (kSqrt2 - 1.0) * dy : dy + (kSqrt2 - 1.0) * dx;
+    return dx > dy ? dx + d * dy : dy + d * dx;
   }
 };
 struct EuclideanH {
@@ -216,9 +217,25 @@ void AStarPlanner::prepare(const Grid& grid) {
   move_cost_.clear();
   move_dx_.clear();
   move_dy_.clear();
+  // Exact ties (4 and 8 neighbours): the search's diagonal cost is sqrt(2) rounded UP to a multiple of
+  // 2^-k, with k chosen from the grid's size so that every g, h and f of this grid (at most
+  // 2 (cells + width + height)) is an integer multiple of 2^-k below 2^53 * 2^-k: every sum is then exact in
+  // double, and two f that are equal in the quantised metric have the same bits, so ties on f really are
+  // ties and go to the larger g (with sqrt(2) as a double, rounding noise of 1 ulp decided them instead).
+  // Rounded up, the octile heuristic stays >= the Euclidean distance (admissible for a Euclidean h too).
+  // The quantisation error is < 2^-k per diagonal (2^-35 on a 512 x 512 map); the reported cost is
+  // recomputed from the path with the exact sqrt(2) (docs/performance.md, third round).
+  diag_cost_ = kSqrt2;
+  if (nbh_.radius() == 1) {
+    const double bound = 2.0 * (static_cast<double>(pw) * ph + pw + ph);
+    int e = 0;
+    std::frexp(bound, &e);  // bound < 2^e
+    const int k = std::max(0, std::min(40, 52 - e));
+    diag_cost_ = std::ldexp(std::ceil(std::ldexp(kSqrt2, k)), -k);
+  }
   for (const Move& m : nbh_.moves()) {
     move_off_.push_back(static_cast<std::int32_t>(m.dy * pw + m.dx));
-    move_cost_.push_back(m.cost);
+    move_cost_.push_back(nbh_.radius() == 1 && m.dx != 0 && m.dy != 0 ? diag_cost_ : m.cost);
     move_dx_.push_back(m.dx);
     move_dy_.push_back(m.dy);
   }
@@ -375,7 +392,7 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
   switch (hk) {
     case HeuristicKind::Zero: with_h(ZeroH{}); break;
     case HeuristicKind::Manhattan: with_h(ManhattanH{gx, gy}); break;
-    case HeuristicKind::Octile: with_h(OctileH{gx, gy}); break;
+    case HeuristicKind::Octile: with_h(OctileH{gx, gy, diag_cost_ - 1.0}); break;
     case HeuristicKind::Euclidean: with_h(EuclideanH{gx, gy}); break;
     default: with_h(ChebyshevH{gx, gy}); break;
   }
@@ -620,16 +637,33 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
     return;
   }
   // 5. Walk parents back from the goal.
+  // The cost is recomputed from the path's moves with their exact Euclidean lengths (the search's diagonal
+  // cost may be sqrt(2) quantised for exact ties): count the moves of each kind, then one sum per kind.
   out.status = Status::Success;
-  out.cost = nodes[gidx].g;
+  std::uint32_t counts[24] = {};
   std::uint32_t q = gidx;
   while (q != s) {
     const int py = static_cast<int>(q / pw), px = static_cast<int>(q - py * pw);
     out.path.push_back({px - pad, py - pad});
-    q = q - static_cast<std::uint32_t>(moff[nodes[q].info >> kParentShift]);
+    const std::uint32_t m = nodes[q].info >> kParentShift;
+    ++counts[m];
+    q = q - static_cast<std::uint32_t>(moff[m]);
   }
   out.path.push_back(start);
   std::reverse(out.path.begin(), out.path.end());
+  double straight = 0.0, diagonal = 0.0, other = 0.0;
+  const std::vector<Move>& moves = nbh_.moves();
+  for (std::size_t m = 0; m < moves.size(); ++m) {
+    if (counts[m] == 0) continue;
+    const int adx = std::abs(moves[m].dx), ady = std::abs(moves[m].dy);
+    if (adx + ady == 1)
+      straight += counts[m];
+    else if (adx == 1 && ady == 1)
+      diagonal += counts[m];
+    else
+      other += counts[m] * moves[m].cost;
+  }
+  out.cost = straight + diagonal * kSqrt2 + other;
 }
 
 PlanResult astar(const Grid& grid, Cell2 start, Cell2 goal, const SearchParams& params) {

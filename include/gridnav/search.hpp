@@ -160,7 +160,8 @@ class AStarPlanner {
   int pw_ = 0, ph_ = 0, pad_ = 0;
   // Moves as padded-index offsets (int32), costs and displacements.
   std::vector<std::int32_t> move_off_;
-  std::vector<double> move_cost_;
+  std::vector<double> move_cost_;  // the search's move costs (diagonal = diag_cost_ for 4/8 neighbours)
+  double diag_cost_ = 1.41421356237309504880;  // sqrt(2), quantised for exact ties with 4/8 neighbours (prepare())
   std::vector<std::int32_t> move_dx_, move_dy_;
   std::vector<std::uint32_t> mask_row_;  // scratch row for the legal-move masks (prepare())
   std::vector<std::uint8_t> band_;       // (2 radius + 1) padded rows of blocked bytes (prepare())

@@ -243,3 +243,48 @@ TEST(AStar, ExpansionsPinnedOnRandomGrid) {
   EXPECT_NEAR(r.cost, 63.941125496954, 1e-9);
   EXPECT_EQ(r.expansions, 369u);  // pinned with the std::push_heap/pop_heap loop it replaced (same count)
 }
+
+TEST(AStar, ExactTiesInOpenSpace) {
+  // In open space the octile heuristic is exact, so with ties on f going to the larger g A* expands only
+  // the cells of its path. That needs f values that are equal in exact arithmetic to be equal in double:
+  // with sqrt(2) as a double, rounding decided half of these ties (117 of 224 queries expanded more cells
+  // than their path before the search's diagonal cost was quantised).
+  Grid g(200, 150);
+  for (bool cut : {false, true}) {
+    AStarPlanner p(with_nbh(8, cut));
+    int n = 0;
+    for (int gx = 0; gx < 200; gx += 13) {
+      for (int gy = 0; gy < 150; gy += 11) {
+        const PlanResult r = p.plan(g, {3, 7}, {gx, gy});
+        ASSERT_TRUE(r.found());
+        EXPECT_EQ(r.expansions, r.path.size() - 1) << "goal (" << gx << ", " << gy << ")";
+        ++n;
+      }
+    }
+    EXPECT_EQ(n, 224);
+  }
+  AStarPlanner four(with_nbh(4));
+  const PlanResult r4 = four.plan(g, {3, 7}, {190, 140});
+  ASSERT_TRUE(r4.found());
+  EXPECT_EQ(r4.expansions, r4.path.size() - 1);
+}
+
+TEST(AStar, CostUsesExactSqrt2) {
+  // The search may use a quantised diagonal cost; the reported cost is recomputed from the path's moves:
+  // straight moves + diagonal moves * sqrt(2), rounded once.
+  Grid g(600, 400);
+  AStarPlanner p;
+  const PlanResult r = p.plan(g, {0, 0}, {599, 399});
+  ASSERT_TRUE(r.found());
+  const double exact = 200.0 + 399.0 * 1.41421356237309504880;
+  EXPECT_EQ(r.cost, exact);  // bit-exact, not just close
+  EXPECT_NEAR(r.metrics.length, exact, 1e-9);
+  // 24 neighbours keep their exact move costs (no quantisation): the cost is the sum of the path's moves.
+  AStarPlanner p24(with_nbh(24));
+  const PlanResult r24 = p24.plan(g, {0, 0}, {599, 399});
+  ASSERT_TRUE(r24.found());
+  double sum = 0.0;
+  for (std::size_t i = 1; i < r24.path.size(); ++i)
+    sum += std::hypot(double(r24.path[i].x - r24.path[i - 1].x), double(r24.path[i].y - r24.path[i - 1].y));
+  EXPECT_NEAR(r24.cost, sum, 1e-9);
+}
