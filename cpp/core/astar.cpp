@@ -218,19 +218,21 @@ void AStarPlanner::prepare(const Grid& grid) {
   move_dx_.clear();
   move_dy_.clear();
   // Exact ties (4 and 8 neighbours): the search's diagonal cost is sqrt(2) rounded UP to a multiple of
-  // 2^-k, with k chosen from the grid's size so that every g, h and f of this grid (at most
-  // 2 (cells + width + height)) is an integer multiple of 2^-k below 2^53 * 2^-k: every sum is then exact in
-  // double, and two f that are equal in the quantised metric have the same bits, so ties on f really are
-  // ties and go to the larger g (with sqrt(2) as a double, rounding noise of 1 ulp decided them instead).
+  // 2^-k. Every g, h and f is then an integer multiple of 2^-k, exact in double while it stays below
+  // 2^(53-k): two f that are equal in the quantised metric have the same bits, so ties on f really are ties
+  // and go to the larger g (with sqrt(2) as a double, 1-ulp rounding noise decided them instead).
+  // k is chosen so that values up to 16 (width + height) are exact (k = 37 on a 512 x 512 map, 33 on
+  // 8192 x 8192); a longer path (a spiral maze) is still found, its sums are merely rounded again.
   // Rounded up, the octile heuristic stays >= the Euclidean distance (admissible for a Euclidean h too).
-  // The quantisation error is < 2^-k per diagonal (2^-35 on a 512 x 512 map); the reported cost is
-  // recomputed from the path with the exact sqrt(2) (docs/performance.md, third round).
+  // The quantisation (< 2^-k per diagonal) can only reorder two paths whose exact costs differ by less
+  // than 2^-k per diagonal; the reported cost is recomputed from the path with the exact sqrt(2)
+  // (docs/performance.md, third round).
   diag_cost_ = kSqrt2;
   if (nbh_.radius() == 1) {
-    const double bound = 2.0 * (static_cast<double>(pw) * ph + pw + ph);
+    const double bound = 16.0 * (static_cast<double>(pw) + ph);
     int e = 0;
     std::frexp(bound, &e);  // bound < 2^e
-    const int k = std::max(0, std::min(40, 52 - e));
+    const int k = std::max(0, std::min(45, 52 - e));
     diag_cost_ = std::ldexp(std::ceil(std::ldexp(kSqrt2, k)), -k);
   }
   for (const Move& m : nbh_.moves()) {
