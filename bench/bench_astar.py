@@ -246,8 +246,9 @@ def render(rows: List[Dict], pf: List[Dict], args, info: str) -> str:
             out.append(f"| {r['map']} | {r['queries']} | {r['optimal']} | {r['pathfinding_median_ms']:.3f} | "
                        f"{r['gridnav_median_ms']:.3f} | "
                        f"{r['pathfinding_median_ms'] / r['gridnav_median_ms']:.0f} |")
-    out += ["", "Not compared: ShortestPathLab's warthog C++ A* (not built in this run: it is not a Python "
-            "package and was left out of scope here); OMPL has no grid A*.", ""]
+    out += ["", "ShortestPathLab's warthog C++ A* (the same problem as gridnav's, not a Python package) is "
+            "compared in its own C++ process by `bench/bench_warthog.py`: section \"Grid A* vs warthog (same "
+            "problem)\" below. OMPL has no grid A*.", ""]
     return "\n".join(out)
 
 
