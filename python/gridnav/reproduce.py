@@ -699,7 +699,7 @@ def _dynamic_reduce(items, results, out: Path, quick: bool) -> Section:
     from .scenes import load_dwa_static
 
     rows = []
-    for scen, desc in DYNAMIC_SCENARIOS.items():
+    for scen in DYNAMIC_SCENARIOS:
         for m in DYNAMIC_METHODS:
             rs = [r for r in results if r["scenario"] == scen and r["method"] == m]
             if not rs:

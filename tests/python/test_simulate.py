@@ -43,7 +43,7 @@ def test_reaches_goal_with_new_and_moving_obstacles():
 
 def test_success_never_with_collision():
     rng = np.random.default_rng(5)
-    for seed in range(6):
+    for _ in range(6):
         occ = rng.random((20, 20)) < 0.25
         occ[18, 1] = occ[1, 18] = False
         g = gridnav.Grid(occ)
@@ -130,7 +130,7 @@ def test_long_moves_keep_the_inflated_clearance():
     # A 24-neighbour knight move (7, 13) -> (9, 12) threads the 1 m gap between the corners of blocks at
     # x = 7 (y = 11..12) and x = 9 (y = 13) at 0.224 m from both corners: clear of the 0.2 m robot radius
     # but not of the 0.4 m (robot radius + inflation) the global path is planned for; the DWA circled there.
-    from gridnav.simulate import _plan, _repair, _segment_clear
+    from gridnav.simulate import _repair, _segment_clear
 
     occ = np.zeros((20, 20), bool)
     occ[11:13, 7] = True
