@@ -243,6 +243,19 @@ shape c_w5_d4_m3
 
 )LIB";
 
+int lowest_set_bit(std::uint64_t v) {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(v);
+#else
+  int i = 0;
+  while (!(v & 1u)) {
+    v >>= 1;
+    ++i;
+  }
+  return i;
+#endif
+}
+
 bool is_pattern_char(char c) { return c == '#' || c == '.' || c == '_' || c == '?'; }
 
 // Rotates a shape by 90 degrees clockwise: new (x, y) = (h - 1 - y, x).
@@ -406,50 +419,85 @@ Status detect_concave(const Grid& grid, const ConcaveLibrary& library, int windo
   const int w = grid.width(), h = grid.height();
   mask.assign(grid.size(), 0);
   if (grid.empty()) return Status::Success;
-  // 1. Free map padded with a blocked border as wide as the largest shape (outside = blocked), and per
-  //    padded cell a row code: bit i = "cell (x + i, y) is free", i < extent (<= 64).
+  // Bit-parallel over placements: a shape placed with its top-left at padded column ox matches when every
+  // '#' of it lies on a blocked cell and every '.' / '_' on a free one. For one placement row oy and one
+  // shape cell (r, i), the set of columns ox where that cell agrees is a row bitset shifted right by i:
+  // free[oy + r] >> i for '.' / '_', ~free[oy + r] >> i for '#'. AND-ing those over the shape's cells gives,
+  // 64 columns per word, every matching placement of the shape on row oy.
+  // 1. Padded map (outside = blocked, `pad` = the largest shape extent on each side), as row bitsets, and
+  //    their right shifts by 0 .. ext - 1 for both polarities: shifted[((y * ext + i) * 2 + v) * nw + k].
   const int ext = library.max_extent();
   const int pad = ext;
   const int pw = w + 2 * pad, ph = h + 2 * pad;
-  std::vector<std::uint8_t> freec(static_cast<std::size_t>(pw) * ph, 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) freec[static_cast<std::size_t>(y + pad) * pw + x + pad] = grid.is_free(x, y, unknown_is_free);
-  std::vector<std::uint64_t> code(freec.size(), 0);
+  const int nw = (pw + 63) / 64;
+  std::vector<std::uint64_t> freebits(static_cast<std::size_t>(ph) * nw, 0);
+  for (int y = 0; y < h; ++y) {
+    std::uint64_t* row = freebits.data() + static_cast<std::size_t>(y + pad) * nw;
+    for (int x = 0; x < w; ++x)
+      if (grid.is_free(x, y, unknown_is_free)) row[(x + pad) >> 6] |= std::uint64_t{1} << ((x + pad) & 63);
+  }
+  std::vector<std::uint64_t> shifted(static_cast<std::size_t>(ph) * ext * 2 * nw, 0);
   for (int y = 0; y < ph; ++y) {
-    const std::uint8_t* row = freec.data() + static_cast<std::size_t>(y) * pw;
-    std::uint64_t* crow = code.data() + static_cast<std::size_t>(y) * pw;
-    std::uint64_t c = 0;
-    for (int x = pw - 1; x >= 0; --x) {  // c = bits of row[x .. x + ext - 1]
-      c = (c << 1) | row[x];
-      if (ext < 64) c &= (std::uint64_t{1} << ext) - 1;
-      crow[x] = c;
+    const std::uint64_t* src = freebits.data() + static_cast<std::size_t>(y) * nw;
+    for (int i = 0; i < ext; ++i) {
+      std::uint64_t* blocked = shifted.data() + ((static_cast<std::size_t>(y) * ext + i) * 2 + 0) * nw;
+      std::uint64_t* freed = blocked + nw;
+      for (int k = 0; k < nw; ++k) {
+        // Bit j of the result is bit j + i of the row (bits past the row's end read as blocked).
+        const std::uint64_t lo = src[k], hi = k + 1 < nw ? src[k + 1] : 0;
+        const std::uint64_t f = i == 0 ? lo : (lo >> i) | (hi << (64 - i));
+        freed[k] = f;
+        blocked[k] = ~f;
+      }
     }
   }
-  // 2. Each oriented shape at each placement overlapping the grid: one mask-and-compare per shape row
-  //    (care = bits of '#', '.', '_'; want = bits of '.', '_'); a match marks the shape's '.' cells.
-  std::vector<std::uint64_t> care, want, pocket;
+  // 2. Per oriented shape: its cells as (row, column, polarity), then every placement row at once.
+  struct Cell {
+    int r, i, v;  // v = 1: must be free ('.' or '_'), 0: must be blocked ('#')
+  };
+  std::vector<Cell> cells;
+  std::vector<std::uint64_t> match(static_cast<std::size_t>(nw));
+  // Placements that overlap the grid: ox in [pad - width + 1, pad + w - 1] (and the same for oy).
   for (const ConcaveShape& s : library.shapes()) {
-    care.assign(s.height, 0);
-    want.assign(s.height, 0);
-    pocket.assign(s.height, 0);
+    cells.clear();
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
         const char c = s.cells[static_cast<std::size_t>(y) * s.width + x];
-        const std::uint64_t bit = std::uint64_t{1} << x;
-        if (c != '?') care[y] |= bit;
-        if (c == '.' || c == '_') want[y] |= bit;
-        if (c == '.') pocket[y] |= bit;
+        if (c != '?') cells.push_back({y, x, c == '#' ? 0 : 1});
       }
+    // Most selective first: a '#' rules out more placements than a '.' in open space, so blocked cells go
+    // first and the all-zero early exit comes sooner.
+    std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.v < b.v; });
+    const int ox0 = pad - s.width + 1, ox1 = pad + w - 1;
     for (int oy = pad - s.height + 1; oy < pad + h; ++oy) {
-      for (int ox = pad - s.width + 1; ox < pad + w; ++ox) {
-        const std::uint64_t* c0 = code.data() + static_cast<std::size_t>(oy) * pw + ox;
-        bool ok = true;
-        for (int r = 0; r < s.height && ok; ++r) ok = (c0[static_cast<std::size_t>(r) * pw] & care[r]) == want[r];
-        if (!ok) continue;
-        for (int r = 0; r < s.height; ++r)
-          for (int x = 0; x < s.width; ++x)
-            if (pocket[r] >> x & 1u)  // a free cell, hence inside the grid
-              mask[static_cast<std::size_t>(oy + r - pad) * w + (ox + x - pad)] = 1;
+      for (int k = 0; k < nw; ++k) {
+        // Columns ox0 .. ox1 only.
+        const int lo = k * 64, hi = lo + 63;
+        std::uint64_t m = ~std::uint64_t{0};
+        if (ox0 > lo) m = ox0 - lo >= 64 ? 0 : m << (ox0 - lo);
+        if (ox1 < hi) m &= ox1 < lo ? 0 : ~std::uint64_t{0} >> (hi - ox1);
+        match[k] = m;
+      }
+      bool any = true;
+      for (const Cell& c : cells) {
+        const std::uint64_t* row =
+            shifted.data() + ((static_cast<std::size_t>(oy + c.r) * ext + c.i) * 2 + c.v) * nw;
+        std::uint64_t acc = 0;
+        for (int k = 0; k < nw; ++k) acc |= (match[k] &= row[k]);
+        if (acc == 0) {
+          any = false;
+          break;
+        }
+      }
+      if (!any) continue;
+      for (int k = 0; k < nw; ++k) {
+        for (std::uint64_t mm = match[k]; mm != 0; mm &= mm - 1) {
+          const int ox = k * 64 + lowest_set_bit(mm);
+          for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+              if (s.cells[static_cast<std::size_t>(y) * s.width + x] == '.')  // free, hence inside the grid
+                mask[static_cast<std::size_t>(oy + y - pad) * w + (ox + x - pad)] = 1;
+        }
       }
     }
   }

@@ -168,3 +168,69 @@ TEST(SearchParams, DxZeroRuleValidated) {
   p.dx_zero = static_cast<DxZeroRule>(7);
   EXPECT_EQ(p.validate(), Status::InvalidArgument);
 }
+
+namespace {
+// The detector's definition, cell by cell: every placement of every oriented shape that overlaps the grid,
+// cells outside the grid blocked, unknown cells blocked unless unknown_is_free.
+std::vector<std::uint8_t> brute_force_mask(const Grid& g, const ConcaveLibrary& lib, bool unknown_is_free) {
+  std::vector<std::uint8_t> m(g.size(), 0);
+  auto is_free = [&](int x, int y) { return g.in_bounds(x, y) && g.is_free(x, y, unknown_is_free); };
+  for (const ConcaveShape& s : lib.shapes()) {
+    for (int oy = -s.height + 1; oy < g.height(); ++oy)
+      for (int ox = -s.width + 1; ox < g.width(); ++ox) {
+        bool ok = true;
+        for (int y = 0; y < s.height && ok; ++y)
+          for (int x = 0; x < s.width && ok; ++x) {
+            const char c = s.cells[static_cast<std::size_t>(y) * s.width + x];
+            if (c == '#') ok = !is_free(ox + x, oy + y);
+            if (c == '.' || c == '_') ok = is_free(ox + x, oy + y);
+          }
+        if (!ok) continue;
+        for (int y = 0; y < s.height; ++y)
+          for (int x = 0; x < s.width; ++x)
+            if (s.cells[static_cast<std::size_t>(y) * s.width + x] == '.') m[g.index(ox + x, oy + y)] = 1;
+      }
+  }
+  return m;
+}
+}  // namespace
+
+TEST(DetectConcave, MatchesBruteForceOnRandomGrids) {
+  // The bit-parallel detector (64 placements per word, several words per row on wide maps) against the
+  // definition, on random grids of several shapes (narrower than a shape, exactly 64 padded columns, wider
+  // than two words), densities, unknown cells, and a library with shapes of different sizes.
+  const ConcaveLibrary def = ConcaveLibrary::default_library();
+  ConcaveLibrary small;
+  ParseError err;
+  ASSERT_EQ(parse("shape u3\n#.#\n###\n\nshape l\n?#\n#.\n\nshape wide\n#_._#\n#####\n", small, err),
+            Status::Success)
+      << err.message;
+  std::uint32_t seed = 7u;
+  auto rnd = [&seed]() {
+    seed = seed * 1664525u + 1013904223u;
+    return (seed >> 8) % 1000u;
+  };
+  const int sizes[][2] = {{1, 1}, {3, 5}, {35, 35}, {50, 9}, {64, 20}, {130, 17}, {200, 3}};
+  int marked = 0;
+  for (const auto& sz : sizes) {
+    for (unsigned density : {100u, 250u, 450u}) {
+      Grid g(sz[0], sz[1]);
+      for (int y = 0; y < g.height(); ++y)
+        for (int x = 0; x < g.width(); ++x) {
+          const unsigned r = rnd();
+          if (r < density) g.set(x, y, kOccupied);
+          else if (r < density + 30u) g.set(x, y, kUnknown);
+        }
+      for (const ConcaveLibrary* lib : {&def, static_cast<const ConcaveLibrary*>(&small)}) {
+        for (bool unk : {false, true}) {
+          std::vector<std::uint8_t> mask;
+          ASSERT_EQ(detect_concave(g, *lib, 7, mask, unk), Status::Success);
+          const std::vector<std::uint8_t> ref = brute_force_mask(g, *lib, unk);
+          ASSERT_EQ(mask, ref) << sz[0] << " x " << sz[1] << ", density " << density << ", unknown free " << unk;
+          marked += count(mask);
+        }
+      }
+    }
+  }
+  EXPECT_GT(marked, 1000);  // the comparison is not vacuous
+}
