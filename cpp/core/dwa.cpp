@@ -429,11 +429,20 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   const int steps = config_.steps();
   const Point2 pos{s.x, s.y};
   const VelocityWindow win = dynamic_window(s, L, dt);
+  // Braking (goal reached, or no admissible candidate): full deceleration ALONG THE CURRENT ARC. The last
+  // command was admissible, i.e. the robot can stop on its arc before any contact (Fox et al. 1997), so
+  // scaling v and w together (same curvature w / v) keeps that guarantee; braking w to 0 independently
+  // (as before) straightens the path and can run the robot into the obstacle it was turning around.
+  // Turning in place (v = 0): w brakes at the yaw acceleration limit.
   auto brake = [&](DwaCommand* c) {
-    c->v = clampd(s.v > 0 ? std::max(0.0, s.v - L.max_accel * dt) : std::min(0.0, s.v + L.max_accel * dt), win.v_min,
-                  win.v_max);
-    c->w = clampd(s.w > 0 ? std::max(0.0, s.w - L.max_yaw_accel * dt) : std::min(0.0, s.w + L.max_yaw_accel * dt),
-                  win.w_min, win.w_max);
+    const double v = s.v > 0 ? std::max(0.0, s.v - L.max_accel * dt) : std::min(0.0, s.v + L.max_accel * dt);
+    double w;
+    if (std::fabs(s.v) > 1e-12)
+      w = s.w * (v / s.v);
+    else
+      w = s.w > 0 ? std::max(0.0, s.w - L.max_yaw_accel * dt) : std::min(0.0, s.w + L.max_yaw_accel * dt);
+    c->v = clampd(v, win.v_min, win.v_max);
+    c->w = clampd(w, win.w_min, win.w_max);
   };
 
   // 2. Heading target: the dynamic sub-goal (optimised), a carrot lookahead metres along the path (plain), or the goal.

@@ -223,6 +223,35 @@ TEST(Dwa, AllCandidatesRejectedIsInfeasibleAndBrakes) {
   EXPECT_LT(cmd.v, 0.1);
 }
 
+TEST(Dwa, BrakingStaysOnTheCurrentArc) {
+  // No admissible candidate (a disc sits on the robot): the DWA brakes. The last command was admissible,
+  // i.e. the robot can stop on its current arc before any contact, so braking must keep the arc's
+  // curvature w / v; braking w to 0 independently would straighten the path (into the obstacle the robot
+  // was turning around).
+  Grid g(40, 40, 0.1);
+  Dwa dwa;
+  DwaCommand cmd;
+  const double v0 = 0.3, w0 = 0.8, R = v0 / w0;
+  UnicycleState s{2.0, 1.0, 0.0, v0, w0};
+  const double cx = s.x - R * std::sin(s.theta), cy = s.y + R * std::cos(s.theta);  // centre of the arc
+  int steps = 0;
+  while (s.v > 1e-12 && steps < 100) {
+    const MovingDisc on_robot{s.x, s.y, 0.0, 0.0, 0.1};
+    ASSERT_EQ(dwa.step(s, {3.9, 3.9}, g, nullptr, 0, &on_robot, 1, &cmd), Status::Success);
+    ASSERT_FALSE(cmd.feasible);
+    EXPECT_NEAR(cmd.v, std::max(0.0, s.v - dwa.config().limits.max_accel * dwa.config().dt), 1e-12);
+    EXPECT_NEAR(cmd.w * v0, cmd.v * w0, 1e-12);  // same curvature
+    Pose2 p[1];
+    rollout(s, cmd.v, cmd.w, dwa.config().dt, 1, p);
+    s = {p[0].x, p[0].y, p[0].theta, cmd.v, cmd.w};
+    EXPECT_NEAR(std::hypot(s.x - cx, s.y - cy), R, 1e-9) << "left the arc at step " << steps;
+    ++steps;
+  }
+  EXPECT_EQ(steps, 15);  // 0.3 m/s at 0.2 m/s^2, 0.1 s steps
+  EXPECT_EQ(s.v, 0.0);
+  EXPECT_EQ(s.w, 0.0);
+}
+
 TEST(Dwa, SubgoalIsFarthestVisiblePathPoint) {
   // Wall between the robot and the far part of an L-shaped path.
   Grid g = grid_from_rows({"..........", "..........", "......#...", "......#...", "......#...", ".........."}, 1.0);
