@@ -1,6 +1,9 @@
 // Bindings for include/gridnav/search.hpp and path_metrics.hpp.
+#include <limits>
+
 #include "bindings.hpp"
 #include "gridnav/path_metrics.hpp"
+#include "gridnav/path_smoothing.hpp"
 #include "gridnav/search.hpp"
 
 namespace gridnav_py {
@@ -108,6 +111,39 @@ void bind_search(py::module_& m) {
         return path_metrics(xy.data(), static_cast<std::size_t>(xy.shape(0)), tol);
       },
       py::arg("xy"), py::arg("angle_tol_rad") = 1e-9);
+  m.def(
+      "shortcut_path",
+      [](const Grid& g, py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> cells, double clearance,
+         bool unknown_is_free) {
+        if (cells.ndim() != 2 || (cells.shape(1) != 2 && cells.shape(0) != 0))
+          throw py::value_error("path must be an (N, 2) array");
+        std::vector<Cell2> in(static_cast<std::size_t>(cells.shape(0)));
+        const std::int64_t* d = cells.data();
+        for (std::size_t i = 0; i < in.size(); ++i) {
+          const std::int64_t lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+          if (d[2 * i] < lo || d[2 * i] > hi || d[2 * i + 1] < lo || d[2 * i + 1] > hi)
+            throw py::value_error("path cell out of range");
+          in[i] = Cell2{static_cast<int>(d[2 * i]), static_cast<int>(d[2 * i + 1])};
+        }
+        std::vector<Cell2> out;
+        Status st;
+        {
+          py::gil_scoped_release release;
+          st = shortcut_path(g, in, out, clearance, unknown_is_free);
+        }
+        if (st != Status::Success) throw py::value_error("shortcut_path: a cell is outside the grid or clearance is invalid");
+        return cells_to_array(out);
+      },
+      py::arg("grid"), py::arg("path"), py::arg("clearance") = 0.0, py::arg("unknown_is_free") = false,
+      "line-of-sight shortcutting of an (N, 2) cell path (include/gridnav/path_smoothing.hpp)");
+  m.def(
+      "segment_clear",
+      [](const Grid& g, int ax, int ay, int bx, int by, double clearance, bool unknown_is_free) {
+        return segment_clear(g, Cell2{ax, ay}, Cell2{bx, by}, clearance, unknown_is_free);
+      },
+      py::arg("grid"), py::arg("ax"), py::arg("ay"), py::arg("bx"), py::arg("by"), py::arg("clearance") = 0.0,
+      py::arg("unknown_is_free") = false,
+      "True when the segment between two cell centres keeps `clearance` cells from every blocked cell (exact)");
   m.def("swept_cells",
         [](int dx, int dy, bool closed) { return cells_to_array(swept_cells(dx, dy, closed)); }, py::arg("dx"),
         py::arg("dy"), py::arg("closed") = true);

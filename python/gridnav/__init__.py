@@ -7,7 +7,7 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
-from .planners import AStar, path_metrics
+from .planners import AStar, path_metrics, shortcut_path
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
@@ -44,5 +44,6 @@ __all__ = [
     "save_map",
     "load_scenarios",
     "path_metrics",
+    "shortcut_path",
     "simulate",
 ]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'select_subgoal', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -1100,9 +1100,17 @@ def segment_blocked_length(grid: Grid, x0: typing.SupportsFloat | typing.Support
     """
     length of the segment inside blocked cells (cells)
     """
+def segment_clear(grid: Grid, ax: typing.SupportsInt | typing.SupportsIndex, ay: typing.SupportsInt | typing.SupportsIndex, bx: typing.SupportsInt | typing.SupportsIndex, by: typing.SupportsInt | typing.SupportsIndex, clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown_is_free: bool = False) -> bool:
+    """
+    True when the segment between two cell centres keeps `clearance` cells from every blocked cell (exact)
+    """
 def select_subgoal(path: typing.Any, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, grid: Grid, robot_radius: typing.SupportsFloat | typing.SupportsIndex, lookahead: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, int]:
     """
     (x, y, segment) of the dynamic sub-goal (u rule) on the path for a robot at (x, y)
+    """
+def shortcut_path(grid: Grid, path: typing.Annotated[numpy.typing.ArrayLike, numpy.int64], clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown_is_free: bool = False) -> numpy.typing.NDArray[numpy.int64]:
+    """
+    line-of-sight shortcutting of an (N, 2) cell path (include/gridnav/path_smoothing.hpp)
     """
 def swept_cells(dx: typing.SupportsInt | typing.SupportsIndex, dy: typing.SupportsInt | typing.SupportsIndex, closed: bool = True) -> numpy.typing.NDArray[numpy.int64]:
     ...

@@ -102,3 +102,39 @@ def path_metrics(path: Any, angle_tol_deg: float = 1e-7) -> _core.PathMetrics:
         raise ValueError("path contains NaN or inf")
     tol = check_real(angle_tol_deg, "angle_tol_deg", minimum=0.0)
     return _core.path_metrics(np.ascontiguousarray(arr, dtype=np.float64).reshape(-1, 2), np.deg2rad(tol))
+
+
+def shortcut_path(grid: Any, path: Any, clearance: float = 0.0, unknown_is_free: bool = False) -> np.ndarray:
+    """Line-of-sight shortcutting of a cell path (string pulling), in cell units.
+
+    From the first vertex, the straight segment (between cell centres) is extended to later vertices of
+    `path` while it keeps enough clearance from blocked cells: at least the smaller of `clearance` (cells)
+    and the clearance of the path's own moves that it replaces, and it may not touch a blocked cell (not
+    even at a corner) unless one of those moves did. So a shortcut never brings the path closer to an
+    obstacle than the planner's path was there, and keeps `clearance` wherever the path had it. The test is
+    exact; outside the grid counts as blocked, unknown cells too unless `unknown_is_free`. Returns an
+    (K, 2) int64 array, a subsequence of `path` with its first and last cell; its length never grows.
+    Example::
+
+        r = gridnav.AStar().plan(grid, (0, 0), (40, 25))
+        smooth = gridnav.shortcut_path(grid, r.path, clearance=3.0)
+    """
+    check_grid(grid)
+    try:
+        arr = np.asarray(path)
+    except ValueError as exc:  # ragged nested sequences
+        raise ValueError(f"path must be an (N, 2) integer array, got {path!r:.80} ({exc})") from None
+    if arr.size == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    if arr.dtype.kind not in "iu":
+        raise TypeError(f"path must be an (N, 2) integer array of cells, got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"path must have shape (N, 2), got {arr.shape}")
+    inside = (arr[:, 0] >= 0) & (arr[:, 0] < grid.width) & (arr[:, 1] >= 0) & (arr[:, 1] < grid.height)
+    if not inside.all():
+        i = int(np.argmin(inside))
+        raise ValueError(f"path cell {i} ({int(arr[i, 0])}, {int(arr[i, 1])}) is outside the "
+                         f"{grid.width} x {grid.height} grid")
+    c = check_real(clearance, "clearance", minimum=0.0)
+    u = check_bool(unknown_is_free, "unknown_is_free")
+    return _core.shortcut_path(grid, np.ascontiguousarray(arr, dtype=np.int64), c, u)

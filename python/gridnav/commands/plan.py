@@ -131,6 +131,22 @@ def _run(args) -> int:
         "path": path.tolist(),
         "path_world": pts.tolist(),
     }
+    short = None
+    if args.shortcut and result.found:
+        from ..planners import path_metrics, shortcut_path
+
+        if not (args.clearance >= 0.0 and np.isfinite(args.clearance)):
+            raise ValueError(f"--clearance must be a finite number >= 0 (metres), got {args.clearance!r}")
+        short = shortcut_path(grid, path, clearance=args.clearance / res)
+        sm = path_metrics(short)
+        out["shortcut"] = {
+            "clearance_m": float(args.clearance),
+            "length_m": float(sm.length * res),
+            "nodes": int(sm.nodes),
+            "turns": int(sm.turns),
+            "path": short.tolist(),
+            "path_world": cells_to_world(grid, short).tolist(),
+        }
     if args.plot:
         import matplotlib
 
@@ -143,6 +159,10 @@ def _run(args) -> int:
         title = (f"{Path(args.map).name}, {args.planner}: "
                  + (f"{out['length_m']:.2f} m, {result.expansions} expansions" if result.found else result.status.name))
         plot_plan(grid, result, ax, start=start, goal=goal, title=title, crop=True)
+        if short is not None:
+            sw = np.asarray(out["shortcut"]["path_world"])
+            ax.plot(sw[:, 0], sw[:, 1], "-o", color="tab:orange", lw=1.5, ms=3, label="shortcut")
+            ax.legend(loc="best", fontsize=8)
         fig.savefig(args.plot, dpi=args.dpi, bbox_inches="tight")
         plt.close(fig)
         out["plot"] = os.fspath(args.plot)
@@ -158,6 +178,10 @@ def _run(args) -> int:
                   f"{result.turns} turns, {result.expansions} expansions, {result.time_s * 1e3:.2f} ms")
         else:
             print(f"  {result.status.name}: {result.message}")
+        if short is not None:
+            sc = out["shortcut"]
+            print(f"  shortcut (clearance {sc['clearance_m']:g} m): length {sc['length_m']:.3f} m, {sc['nodes']} nodes, "
+                  f"{sc['turns']} turns")
         if args.plot:
             print(f"wrote {args.plot}")
     return 0 if result.found else 1
@@ -180,6 +204,10 @@ def register(sub) -> None:
                    help="OctoMap: state of cells with no known voxel in the band (default occupied)")
     p.add_argument("--resolution", type=float, default=None,
                    help="cell size (m) for images (default 1) and OctoMaps (default: the tree's)")
+    p.add_argument("--shortcut", action="store_true",
+                   help="also shorten the path by line-of-sight shortcuts (gridnav.shortcut_path)")
+    p.add_argument("--clearance", type=float, default=0.0, metavar="M",
+                   help="with --shortcut: distance (m) a shortcut keeps from obstacles (default 0)")
     p.add_argument("--dpi", type=int, default=110, help="figure resolution (default 110)")
     p.add_argument("--fig-size", type=float, default=6.0, help="figure size in inches (default 6)")
     p.set_defaults(func=_run)
