@@ -9,7 +9,9 @@
 //    swept-cell rule (segment between the cell centres vs. closed squares, or open squares when
 //    corner cutting), and cost == sum of move lengths;
 //  * SUCCESS / NO_PATH agree with a reference Dijkstra; with an admissible heuristic and no dynamic
-//    weight the cost equals the reference optimum; BUDGET_EXCEEDED only with a budget, at the budget.
+//    weight the cost equals the reference optimum; BUDGET_EXCEEDED only with a budget, at the budget;
+//  * shortcut_path of a found path (no corner cutting): a subsequence with the same ends, never longer,
+//    and none of its segments touches a blocked or outside square (the same separating-axis reference).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +19,7 @@
 #include <limits>
 #include <vector>
 
+#include "gridnav/path_smoothing.hpp"
 #include "gridnav/search.hpp"
 
 namespace {
@@ -157,5 +160,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                           (hk == HeuristicKind::Manhattan && wd.nbh == 4);
   if (admissible && p.weight_mode == WeightMode::Constant && std::fabs(r.cost - opt) > 1e-9 * (1.0 + opt))
     std::abort();
+  if (!wd.cc) {
+    std::vector<Cell2> sc;
+    if (shortcut_path(grid, r.path, sc, 0.0, wd.unk_free) != Status::Success) std::abort();
+    if (sc.empty() || sc.front() != s || sc.back() != g) std::abort();
+    std::size_t j = 0;  // subsequence
+    for (const Cell2& c : r.path)
+      if (j < sc.size() && sc[j] == c) ++j;
+    if (j != sc.size()) std::abort();
+    double slen = 0.0;
+    for (std::size_t i = 1; i < sc.size(); ++i) {
+      const int dx = sc[i].x - sc[i - 1].x, dy = sc[i].y - sc[i - 1].y;
+      slen += std::sqrt(double(dx * dx + dy * dy));
+      for (int cy = std::min(0, dy) - 1; cy <= std::max(0, dy) + 1; ++cy)
+        for (int cx = std::min(0, dx) - 1; cx <= std::max(0, dx) + 1; ++cx)
+          if (!wd.free(sc[i - 1].x + cx, sc[i - 1].y + cy) && touches(dx, dy, cx, cy, false)) std::abort();
+    }
+    if (slen > len + 1e-9 * (1.0 + len)) std::abort();
+  }
   return 0;
 }
