@@ -171,6 +171,56 @@ def bench_map(name: str, per_map: int, repeat: int, pa) -> Dict:
     }
 
 
+def bench_map4(name: str, per_map: int, repeat: int, pa) -> Dict:
+    """4-neighbour A* on the same queries: the one setting where gridnav and pyastar2d solve exactly the same
+    problem (unit moves, no diagonals; Manhattan heuristic in both). Both answers must have the same cost."""
+    grid = load_map(str(ROOT / "maps" / "movingai" / f"{name}.map"))
+    scens = sample(load_scenarios(str(ROOT / "maps" / "movingai" / f"{name}.map.scen")), per_map)
+    occ = np.asarray(grid.occupied, dtype=bool)
+    h, w = occ.shape
+    weights = np.where(occ, np.inf, 1.0).astype(np.float32).ravel()
+    planner = gridnav.AStar(neighborhood=4)
+    if scens:
+        planner.plan(grid, scens[0].start, scens[0].start)  # builds the move masks outside the timings
+    n = len(scens)
+    t_gn = [[] for _ in range(n)]
+    t_core = [[] for _ in range(n)]
+    t_pa = [[] for _ in range(n)]
+    exps = [0] * n
+    disagree = 0
+    for rep in range(repeat):
+        for i, s in enumerate(scens):
+            for which in ((0, 1) if (rep + i) % 2 == 0 else (1, 0)):
+                if which == 0:
+                    t0 = time.perf_counter()
+                    r = planner.plan(grid, s.start, s.goal)
+                    t_gn[i].append(time.perf_counter() - t0)
+                    t_core[i].append(r.time_s)
+                    if rep == 0:
+                        exps[i] = r.expansions
+                        gn_cost = r.cost if r.found else None
+                elif pa is not None:
+                    si, gi = s.start[1] * w + s.start[0], s.goal[1] * w + s.goal[0]
+                    t0 = time.perf_counter()
+                    path = pa.astar(weights, h, w, si, gi, False, 0)
+                    t_pa[i].append(time.perf_counter() - t0)
+                    if rep == 0:
+                        pa_cost = None if path is None else float(len(path) - 1)
+            if rep == 0 and pa is not None and gn_cost != pa_cost:
+                disagree += 1
+    med = lambda xs: statistics.median(xs) if xs else float("nan")  # noqa: E731
+    q_core = [med(t) for t in t_core]
+    return {
+        "map": name.split("/")[-1],
+        "queries": n,
+        "disagree": disagree,
+        "gridnav_median_ms": med([med(t) for t in t_gn]) * 1e3,
+        "gridnav_core_median_ms": med(q_core) * 1e3,
+        "pyastar2d_median_ms": med([med(t) for t in t_pa]) * 1e3 if pa is not None else float("nan"),
+        "expansions_per_s": sum(exps) / sum(q_core) if sum(q_core) > 0 else 0.0,
+    }
+
+
 def bench_pathfinding(queries: int) -> List[Dict]:
     """pure-Python `pathfinding` A* against gridnav on a few queries of the small maps."""
     try:
@@ -204,7 +254,7 @@ def bench_pathfinding(queries: int) -> List[Dict]:
     return rows
 
 
-def render(rows: List[Dict], pf: List[Dict], args, info: str) -> str:
+def render(rows: List[Dict], pf: List[Dict], args, info: str, rows4: Optional[List[Dict]] = None) -> str:
     """The markdown section."""
     cmd = f".venv/bin/python bench/bench_astar.py --per-map {args.per_map} --repeat {args.repeat}"
     out = [SECTION, "",
@@ -237,6 +287,20 @@ def render(rows: List[Dict], pf: List[Dict], args, info: str) -> str:
                    f"{r['pyastar2d_median_ms']:.3f} | {ratio:.2f} | {ratio_c:.2f} | "
                    f"{r['expansions_per_s'] / 1e6:.2f} | {r['prepare_ms']:.2f} | {r['pyastar2d_len_ratio']:.4f} | "
                    f"{r['pyastar2d_corner_cuts']} | {r['gridnav_cc_median_ms']:.3f} |")
+    if rows4:
+        out += ["", "4-neighbour A* on the same queries: here gridnav and pyastar2d (`allow_diagonal=False`) solve "
+                "exactly the same problem (unit moves, Manhattan heuristic); `disagree` = queries where their "
+                "path costs differ (expected 0). Same timing protocol.", "",
+                "| map | queries | disagree | gridnav ms | core ms | pyastar2d ms | ratio (call) | ratio (core) "
+                "| gridnav Mexp/s |",
+                "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in rows4:
+            rc = r["pyastar2d_median_ms"] / r["gridnav_median_ms"] if r["gridnav_median_ms"] > 0 else float("nan")
+            rk = (r["pyastar2d_median_ms"] / r["gridnav_core_median_ms"]
+                  if r["gridnav_core_median_ms"] > 0 else float("nan"))
+            out.append(f"| {r['map']} | {r['queries']} | {r['disagree']} | {r['gridnav_median_ms']:.3f} | "
+                       f"{r['gridnav_core_median_ms']:.3f} | {r['pyastar2d_median_ms']:.3f} | {rc:.2f} | "
+                       f"{rk:.2f} | {r['expansions_per_s'] / 1e6:.2f} |")
     if pf:
         out += ["", "pathfinding 1.0 (pure Python; AStarFinder, no corner cutting, octile), a few queries of "
                 "the small maps only (each query builds its pathfinding Grid outside the timed call):", "",
@@ -285,12 +349,16 @@ def main(argv: Optional[List[str]] = None) -> int:
     for name in args.maps:
         rows.append(bench_map(name, args.per_map, args.repeat, pa))
         print(rows[-1], file=sys.stderr)
+    rows4 = []
+    for name in args.maps:
+        rows4.append(bench_map4(name, args.per_map, args.repeat, pa))
+        print(rows4[-1], file=sys.stderr)
     pf = bench_pathfinding(args.pathfinding_queries) if args.pathfinding_queries > 0 else []
-    section = render(rows, pf, args, info)
+    section = render(rows, pf, args, info, rows4)
     print(section)
     if not args.no_write:
         write_section(ROOT / "bench" / "RESULTS.md", section)
-    return 1 if any(r["mismatches"] for r in rows) else 0
+    return 1 if any(r["mismatches"] for r in rows) or any(r["disagree"] for r in rows4) else 0
 
 
 if __name__ == "__main__":
