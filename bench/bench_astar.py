@@ -17,6 +17,9 @@ What is compared (see docs/performance.md):
             re-expanded when it is reached more cheaply). An easier, different problem: its path length is
             not the MovingAI optimum. Its C entry point is timed (weights flattened once per map), not the
             Python wrapper, which also copies the grid and scans it for its minimum on every call.
+  4-neighbour gridnav AStar(neighborhood=4) and pyastar2d allow_diagonal=False on the same queries: the
+            one setting where both solve exactly the same problem (unit moves, Manhattan heuristic); their
+            path costs must agree.
   pathfinding (pure Python, AStarFinder, DiagonalMovement.only_when_no_obstacle = no corner cutting,
             octile heuristic): a few queries on the small maps only, to show the order of magnitude.
 """
