@@ -315,7 +315,9 @@ def render(rows: List[Dict], pf: List[Dict], args, info: str, rows4: Optional[Li
                        f"{r['pathfinding_median_ms'] / r['gridnav_median_ms']:.0f} |")
     out += ["", "ShortestPathLab's warthog C++ A* (the same problem as gridnav's, not a Python package) is "
             "compared in its own C++ process by `bench/bench_warthog.py`: section \"Grid A* vs warthog (same "
-            "problem)\" below. OMPL has no grid A*.", ""]
+            "problem)\" below. OMPL has no grid A*. Not compared: python-motion-planning 2.1 (its grid A* is pure "
+            "Python with heapq, like `pathfinding` above, and the package requires numba, faiss-cpu, gymnasium, "
+            "osqp, pyvista and pyvistaqt, most of them imported by `import python_motion_planning`).", ""]
     return "\n".join(out)
 
 
