@@ -32,18 +32,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _results import write_section  # noqa: E402
 
+from bench_astar import MAPS as BENCH_ASTAR_MAPS, sample  # noqa: E402  (the same maps and query sample)
 from gridnav.maps import load_scenarios  # noqa: E402
 
-MAPS = [
-    "maze/maze512-8-0",
-    "random/random512-10-0",
-    "random/random512-40-0",
-    "room/8room_000",
-    "starcraft/IceFloes",
-    "street/Berlin_0_256",
-    "dao/den312d",
-    "dao/arena",
-]
+MAPS = BENCH_ASTAR_MAPS + ["dao/arena"]
 SECTION = "Grid A* vs warthog (same problem)"
 
 
@@ -73,7 +65,7 @@ def build(src: Path, build_dir: Path, cxx: str) -> Path:
 def bench_map(exe: Path, name: str, per_map: int, repeat: int) -> Dict:
     scen = ROOT / "maps" / "movingai" / f"{name}.map.scen"
     tol = {}
-    for i, s in enumerate(_sample(load_scenarios(str(scen)), per_map)):
+    for i, s in enumerate(sample(load_scenarios(str(scen)), per_map)):
         tol[i] = s
     out = run([str(exe), str(scen), str(per_map), str(repeat)], stdout=subprocess.PIPE).stdout
     rows = [line.split("\t") for line in out.strip().splitlines()]
@@ -106,14 +98,6 @@ def bench_map(exe: Path, name: str, per_map: int, repeat: int) -> Dict:
         "med_g": statistics.median(tg), "med_w": statistics.median(tw),
         "mexp_g": sum(eg) / sum(tg) / 1e3, "mexp_w": sum(ew) / sum(tw) / 1e3,
     }
-
-
-def _sample(scens: list, k: int) -> list:
-    """The same sample as bench_astar.sample (k evenly spaced scenarios) and warthog_compare.cpp."""
-    if len(scens) <= k:
-        return list(scens)
-    step = len(scens) / k
-    return [scens[int(i * step)] for i in range(k)]
 
 
 def render(rows: List[Dict], args, info: str, src: Path) -> str:

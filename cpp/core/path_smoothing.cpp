@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "segment_box.hpp"
+
 namespace gridnav {
 namespace {
 
@@ -23,34 +25,10 @@ double point_box_dist2(double px, double py, double x0, double y0, double x1, do
   return dx * dx + dy * dy;
 }
 
-// Does segment a-b meet the closed box [x0, x1] x [y0, y1]? (Liang-Barsky clipping.)
-bool segment_meets_closed_box(double ax, double ay, double bx, double by, double x0, double y0, double x1,
-                              double y1) {
-  double t0 = 0.0, t1 = 1.0;
-  const double dx = bx - ax, dy = by - ay;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {ax - x0, x1 - ax, ay - y0, y1 - ay};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return false;
-    } else {
-      const double r = q[i] / p[i];
-      if (p[i] < 0.0) {
-        if (r > t1) return false;
-        if (r > t0) t0 = r;
-      } else {
-        if (r < t0) return false;
-        if (r < t1) t1 = r;
-      }
-    }
-  }
-  return t0 <= t1;
-}
-
 // Squared distance between segment a-b and the closed box; 0 when they meet. Both are convex, so when
 // they do not meet the closest pair has a vertex of one of them: an endpoint of the segment or a corner.
 double segment_box_dist2(double ax, double ay, double bx, double by, double x0, double y0, double x1, double y1) {
-  if (segment_meets_closed_box(ax, ay, bx, by, x0, y0, x1, y1)) return 0.0;
+  if (detail::segment_meets_box(ax, ay, bx, by, x0, y0, x1, y1)) return 0.0;
   double d = std::min(point_box_dist2(ax, ay, x0, y0, x1, y1), point_box_dist2(bx, by, x0, y0, x1, y1));
   d = std::min(d, point_segment_dist2(x0, y0, ax, ay, bx, by));
   d = std::min(d, point_segment_dist2(x1, y0, ax, ay, bx, by));
