@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "gridnav/search.hpp"
+#include "bits.hpp"
 #include "segment_box.hpp"
 
 #ifndef GRIDNAV_HEAP_ARITY
@@ -22,18 +23,7 @@ constexpr int kParentShift = 24;                      // NodeState::info: parent
 constexpr std::uint32_t kNoParent = 31u << kParentShift;
 constexpr std::uint32_t kInStack = ~std::uint32_t{0};  // pos_: the node's entry is on the stack
 
-inline int lowest_bit(std::uint32_t v) {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_ctz(v);
-#else
-  int i = 0;
-  while (!(v & 1u)) {
-    v >>= 1;
-    ++i;
-  }
-  return i;
-#endif
-}
+using detail::lowest_bit;
 
 using detail::segment_meets_box;
 

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include "bits.hpp"
+
 namespace gridnav {
 namespace {
 
@@ -243,18 +245,7 @@ shape c_w5_d4_m3
 
 )LIB";
 
-int lowest_set_bit(std::uint64_t v) {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_ctzll(v);
-#else
-  int i = 0;
-  while (!(v & 1u)) {
-    v >>= 1;
-    ++i;
-  }
-  return i;
-#endif
-}
+using detail::lowest_bit;
 
 bool is_pattern_char(char c) { return c == '#' || c == '.' || c == '_' || c == '?'; }
 
@@ -492,7 +483,7 @@ Status detect_concave(const Grid& grid, const ConcaveLibrary& library, int windo
       if (!any) continue;
       for (int k = 0; k < nw; ++k) {
         for (std::uint64_t mm = match[k]; mm != 0; mm &= mm - 1) {
-          const int ox = k * 64 + lowest_set_bit(mm);
+          const int ox = k * 64 + lowest_bit(mm);
           for (int y = 0; y < s.height; ++y)
             for (int x = 0; x < s.width; ++x)
               if (s.cells[static_cast<std::size_t>(y) * s.width + x] == '.')  // free, hence inside the grid
