@@ -126,17 +126,21 @@ Status Neighborhood::make(int size, bool corner_cutting, Neighborhood& out) {
   return Status::Success;
 }
 
-Status SearchParams::validate() const {
+Validation SearchParams::validate() const {
+  const auto nonneg = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (neighborhood != 4 && neighborhood != 8 && neighborhood != 16 && neighborhood != 24)
-    return Status::InvalidArgument;
-  if (!std::isfinite(weight) || weight < 0.0) return Status::InvalidArgument;
-  if (!std::isfinite(beta) || beta < 0.0) return Status::InvalidArgument;
-  if (!std::isfinite(node_penalty) || node_penalty < 0.0) return Status::InvalidArgument;
-  if (!std::isfinite(time_limit_s) || time_limit_s < 0.0) return Status::InvalidArgument;
-  if (static_cast<int>(heuristic) > static_cast<int>(HeuristicKind::Chebyshev)) return Status::InvalidArgument;
-  if (static_cast<int>(weight_mode) > static_cast<int>(WeightMode::DynamicX)) return Status::InvalidArgument;
-  if (static_cast<int>(dx_zero) > static_cast<int>(DxZeroRule::Constant)) return Status::InvalidArgument;
-  return Status::Success;
+    return Validation::fail("neighborhood", "must be 4, 8, 16 or 24");
+  if (!nonneg(weight)) return Validation::fail("weight", "must be finite and >= 0");
+  if (!nonneg(beta)) return Validation::fail("beta", "must be finite and >= 0");
+  if (!nonneg(node_penalty)) return Validation::fail("node_penalty", "must be finite and >= 0");
+  if (!nonneg(time_limit_s)) return Validation::fail("time_limit_s", "must be finite and >= 0");
+  if (static_cast<int>(heuristic) > static_cast<int>(HeuristicKind::Chebyshev))
+    return Validation::fail("heuristic", "must be a HeuristicKind");
+  if (static_cast<int>(weight_mode) > static_cast<int>(WeightMode::DynamicX))
+    return Validation::fail("weight_mode", "must be a WeightMode");
+  if (static_cast<int>(dx_zero) > static_cast<int>(DxZeroRule::Constant))
+    return Validation::fail("dx_zero", "must be a DxZeroRule");
+  return Validation{};
 }
 
 AStarPlanner::AStarPlanner(const SearchParams& params) {
@@ -147,7 +151,7 @@ AStarPlanner::AStarPlanner(const SearchParams& params) {
 }
 
 Status AStarPlanner::set_params(const SearchParams& params) {
-  if (params.validate() != Status::Success) return Status::InvalidArgument;
+  if (!params.validate().ok()) return Status::InvalidArgument;
   Neighborhood n;
   if (Neighborhood::make(params.neighborhood, params.corner_cutting, n) != Status::Success)
     return Status::InvalidArgument;

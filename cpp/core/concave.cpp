@@ -512,7 +512,7 @@ ImprovedAStarPlanner::ImprovedAStarPlanner(const ImprovedParams& params)
 
 ImprovedAStarPlanner::ImprovedAStarPlanner(const ImprovedParams& params, const ConcaveLibrary& library)
     : params_(params), library_(library), astar_(params.search) {
-  if (params.search.validate() != Status::Success) status_ = Status::InvalidArgument;
+  if (!params.search.validate().ok()) status_ = Status::InvalidArgument;
   if (params.concave && (params.window < 3 || library.empty() || library.max_extent() > params.window))
     status_ = Status::InvalidArgument;
 }

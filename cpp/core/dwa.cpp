@@ -23,26 +23,36 @@ inline double seg_dist2(double px, double py, Point2 a, Point2 b) {
 }
 }  // namespace
 
-Status DwaLimits::validate() const {
-  if (!finite(max_speed) || !finite(min_speed) || !finite(max_yaw_rate) || !finite(max_accel) || !finite(max_yaw_accel))
-    return Status::InvalidArgument;
-  if (!(max_yaw_rate > 0.0) || !(max_accel > 0.0) || !(max_yaw_accel > 0.0) || !(max_speed > 0.0)) return Status::InvalidArgument;
-  if (min_speed > max_speed) return Status::InvalidArgument;
-  return Status::Success;
+Validation DwaLimits::validate() const {
+  struct Named { const char* name; double value; };
+  const Named positive[] = {{"limits.max_speed", max_speed}, {"limits.max_yaw_rate", max_yaw_rate},
+                            {"limits.max_accel", max_accel}, {"limits.max_yaw_accel", max_yaw_accel}};
+  for (const Named& f : positive)
+    if (!(f.value > 0.0) || !finite(f.value)) return Validation::fail(f.name, "must be finite and > 0");
+  if (!finite(min_speed)) return Validation::fail("limits.min_speed", "must be finite");
+  if (min_speed > max_speed) return Validation::fail("limits.min_speed", "must be <= max_speed");
+  return Validation{};
 }
 
-Status DwaConfig::validate() const {
-  if (limits.validate() != Status::Success) return Status::InvalidArgument;
-  if (v_samples < 1 || w_samples < 1 || v_samples > 1000 || w_samples > 1000) return Status::InvalidArgument;
-  if (!(dt > 0.0) || !finite(dt) || !(predict_time >= dt) || !finite(predict_time) || predict_time / dt > 10000.0)
-    return Status::InvalidArgument;
-  const double nonneg[] = {robot_radius, goal_tolerance, weights.heading, weights.clearance, weights.velocity,
-                           weights.path, k2_min, k2_max, clearance_cap, lookahead};
-  for (double v : nonneg)
-    if (!(v >= 0.0) || !finite(v)) return Status::InvalidArgument;
-  if (k2_min > k2_max || !(clearance_cap > 0.0)) return Status::InvalidArgument;
-  if (!(yaw_rate_share >= 0.0 && yaw_rate_share <= 1.0)) return Status::InvalidArgument;
-  return Status::Success;
+Validation DwaConfig::validate() const {
+  const Validation lim = limits.validate();
+  if (!lim.ok()) return lim;
+  if (v_samples < 1 || v_samples > 1000) return Validation::fail("v_samples", "must be in [1, 1000]");
+  if (w_samples < 1 || w_samples > 1000) return Validation::fail("w_samples", "must be in [1, 1000]");
+  if (!(dt > 0.0) || !finite(dt)) return Validation::fail("dt", "must be finite and > 0");
+  if (!finite(predict_time) || !(predict_time >= dt)) return Validation::fail("predict_time", "must be finite and >= dt");
+  if (predict_time / dt > 10000.0) return Validation::fail("predict_time", "must be <= 10000 dt");
+  struct Named { const char* name; double value; };
+  const Named nonneg[] = {{"robot_radius", robot_radius}, {"goal_tolerance", goal_tolerance},
+                          {"weights.heading", weights.heading}, {"weights.clearance", weights.clearance},
+                          {"weights.velocity", weights.velocity}, {"weights.path", weights.path},
+                          {"k2_min", k2_min}, {"k2_max", k2_max}, {"lookahead", lookahead}};
+  for (const Named& f : nonneg)
+    if (!(f.value >= 0.0) || !finite(f.value)) return Validation::fail(f.name, "must be finite and >= 0");
+  if (k2_min > k2_max) return Validation::fail("k2_min", "must be <= k2_max");
+  if (!(clearance_cap > 0.0) || !finite(clearance_cap)) return Validation::fail("clearance_cap", "must be finite and > 0");
+  if (!(yaw_rate_share >= 0.0 && yaw_rate_share <= 1.0)) return Validation::fail("yaw_rate_share", "must be in [0, 1]");
+  return Validation{};
 }
 
 int DwaConfig::steps() const {
@@ -408,7 +418,7 @@ double Dwa::adaptive_k2(double v, double w, double w_dl, double w_do, double k2_
 
 Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Point2* path, int path_size,
                  const MovingDisc* discs, int disc_count, DwaCommand* out) {
-  if (out == nullptr || config_.validate() != Status::Success) return Status::InvalidArgument;
+  if (out == nullptr || !config_.validate().ok()) return Status::InvalidArgument;
   *out = DwaCommand();
   if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || !finite(goal.x) ||
       !finite(goal.y) || grid.empty() || path_size < 0 || disc_count < 0 || (path_size > 0 && path == nullptr) ||

@@ -128,16 +128,22 @@ int segment_blocked_cells(const Grid& grid, Point2 p0, Point2 p1, bool unknown_i
 }
 
 // ---- planner ----------------------------------------------------------------------------------------
-Status HhoParams::validate() const {
-  if (hawks < 2 || hawks > 100000) return Status::InvalidArgument;
-  if (iterations < 1 || iterations > 10000000) return Status::InvalidArgument;
-  if (waypoints < 1 || waypoints > 10000) return Status::InvalidArgument;
-  for (double v : {segment_penalty, cell_penalty, length_penalty, energy_scale, jump_scale, levy_scale, init_spread})
-    if (!std::isfinite(v) || v < 0.0) return Status::InvalidArgument;
-  if (init != HhoInit::Uniform && init != HhoInit::Line) return Status::InvalidArgument;
-  if (encoding != HhoEncoding::Points && encoding != HhoEncoding::Offsets) return Status::InvalidArgument;
-  if (!std::isfinite(levy_beta) || levy_beta <= 0.0 || levy_beta > 2.0) return Status::InvalidArgument;
-  return Status::Success;
+Validation HhoParams::validate() const {
+  if (hawks < 2 || hawks > 100000) return Validation::fail("hawks", "must be in [2, 100000]");
+  if (iterations < 1 || iterations > 10000000) return Validation::fail("iterations", "must be in [1, 10000000]");
+  if (waypoints < 1 || waypoints > 10000) return Validation::fail("waypoints", "must be in [1, 10000]");
+  struct Named { const char* name; double value; };
+  const Named nonneg[] = {{"segment_penalty", segment_penalty}, {"cell_penalty", cell_penalty},
+                          {"length_penalty", length_penalty}, {"energy_scale", energy_scale},
+                          {"jump_scale", jump_scale}, {"levy_scale", levy_scale}, {"init_spread", init_spread}};
+  for (const Named& f : nonneg)
+    if (!std::isfinite(f.value) || f.value < 0.0) return Validation::fail(f.name, "must be finite and >= 0");
+  if (init != HhoInit::Uniform && init != HhoInit::Line) return Validation::fail("init", "must be an HhoInit");
+  if (encoding != HhoEncoding::Points && encoding != HhoEncoding::Offsets)
+    return Validation::fail("encoding", "must be an HhoEncoding");
+  if (!std::isfinite(levy_beta) || levy_beta <= 0.0 || levy_beta > 2.0)
+    return Validation::fail("levy_beta", "must be in (0, 2]");
+  return Validation{};
 }
 
 HhoPlanner::HhoPlanner(const HhoParams& params) : rng_(params.seed) {
@@ -148,7 +154,7 @@ HhoPlanner::HhoPlanner(const HhoParams& params) : rng_(params.seed) {
 }
 
 Status HhoPlanner::set_params(const HhoParams& params) {
-  if (params.validate() != Status::Success) return Status::InvalidArgument;
+  if (!params.validate().ok()) return Status::InvalidArgument;
   params_ = params;
   params_status_ = Status::Success;
   return Status::Success;

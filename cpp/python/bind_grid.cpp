@@ -143,6 +143,17 @@ void bind_status(py::module_& m) {
       .value("BUDGET_EXCEEDED", Status::BudgetExceeded)
       .value("INVALID_ARGUMENT", Status::InvalidArgument)
       .value("PARSE_ERROR", Status::ParseError);
+  py::class_<Validation>(m, "Validation",
+                         "Result of a parameter check: status, and the failing field (C++ member path) and rule.")
+      .def_readonly("status", &Validation::status)
+      .def_property_readonly("field", [](const Validation& v) { return std::string(v.field); })
+      .def_property_readonly("rule", [](const Validation& v) { return std::string(v.rule); })
+      .def("ok", &Validation::ok)
+      .def("__bool__", &Validation::ok)
+      .def("__repr__", [](const Validation& v) {
+        return v.ok() ? std::string("Validation(ok)")
+                      : std::string("Validation(") + v.field + " " + v.rule + ")";
+      });
   m.attr("FREE") = static_cast<int>(kFree);
   m.attr("OCCUPIED") = static_cast<int>(kOccupied);
   m.attr("UNKNOWN") = static_cast<int>(kUnknown);

@@ -50,9 +50,10 @@ struct DwaLimits {
   double max_yaw_rate = 1.0;                   ///< rad/s, symmetric
   double max_accel = 0.2;                      ///< m/s^2 (paper: a_v = 0.2 m/s^2)
   double max_yaw_accel = 20.0;                 ///< rad/s^2 (paper: a_w = 20, its table says rad; read as 20 rad/s^2)
-  /// Success when all values are finite, accelerations and max_yaw_rate positive, min_speed <= max_speed.
-  Status validate() const;
-  bool is_valid() const { return validate() == Status::Success; }  ///< validate() == Success
+  /// Success when all values are finite, speeds, accelerations and max_yaw_rate positive, min_speed <= max_speed;
+  /// otherwise InvalidArgument naming the first failing field ("limits.max_accel").
+  Validation validate() const;
+  bool is_valid() const { return validate().ok(); }  ///< validate().ok()
 };
 
 /// Critic weights k1..k4 of the paper's g = (k1 heading + k2 clearance + k3 velocity + k4 dynamic) / r.
@@ -79,9 +80,10 @@ struct DwaConfig {
   double yaw_rate_share = 0.0;  ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
   bool unknown_is_free = false; ///< treat unknown cells as free for clearance
-  /// Success when the limits are valid and every other value is finite and in range.
-  Status validate() const;
-  bool is_valid() const { return validate() == Status::Success; }  ///< validate() == Success
+  /// Success when the limits are valid and every other value is finite and in range; otherwise
+  /// InvalidArgument naming the first failing field ("weights.heading", "v_samples", ...).
+  Validation validate() const;
+  bool is_valid() const { return validate().ok(); }  ///< validate().ok()
   int steps() const;  ///< rollout steps = round(predict_time / dt), at least 1
 };
 

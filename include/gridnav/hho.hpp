@@ -104,8 +104,8 @@ struct HhoParams {
   std::uint64_t seed = 0;          ///< PRNG seed; the same seed gives the same result
   bool unknown_is_free = false;    ///< plan through unknown cells
 
-  /// InvalidArgument when a value is out of range (hawks < 2, iterations < 1, waypoints < 1, NaN...).
-  Status validate() const;
+  /// Success, or InvalidArgument naming the first out-of-range field (hawks < 2, iterations < 1, NaN...).
+  Validation validate() const;
 };
 
 /// HHO global planner. plan() fills PlanResult::waypoints (start, K waypoints, goal, in continuous cell

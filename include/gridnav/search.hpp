@@ -81,8 +81,8 @@ struct SearchParams {
   std::uint64_t max_expansions = 0;             ///< expansion budget, 0 = unlimited
   double time_limit_s = 0.0;                    ///< wall-clock budget in seconds, 0 = unlimited
 
-  /// InvalidArgument when a value is out of range (NaN, negative weight, unsupported neighbourhood...).
-  Status validate() const;
+  /// Success, or InvalidArgument naming the first out-of-range field (NaN, negative weight, neighbourhood...).
+  Validation validate() const;
 };
 
 /// Result of a planning query (as OMPL's PlannerStatus plus solution data).

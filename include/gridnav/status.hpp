@@ -31,4 +31,18 @@ inline const char* status_name(Status s) {
   return "UNKNOWN";
 }
 
+/// Outcome of a parameter check (every `validate()` of the core returns one): Success, or InvalidArgument
+/// naming the first failing field and the rule it breaks. Both are string literals (no allocation), so the
+/// Python layer raises its ValueError from them instead of repeating the checks.
+struct Validation {
+  Status status = Status::Success;  ///< Success or InvalidArgument
+  const char* field = "";           ///< failing field, C++ member path ("limits.max_speed"); "" on success
+  const char* rule = "";            ///< what the field must be ("must be finite and > 0"); "" on success
+  bool ok() const { return status == Status::Success; }  ///< status == Success
+  /// A failure of `field_name` against `rule_text` (both must be string literals or outlive the result).
+  static Validation fail(const char* field_name, const char* rule_text) {
+    return Validation{Status::InvalidArgument, field_name, rule_text};
+  }
+};
+
 }  // namespace gridnav

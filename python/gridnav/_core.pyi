@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -67,6 +67,25 @@ class Status:
         ...
     @property
     def value(self) -> int:
+        ...
+class Validation:
+    """
+    Result of a parameter check: status, and the failing field (C++ member path) and rule.
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def ok(self) -> bool:
+        ...
+    @property
+    def field(self) -> str:
+        ...
+    @property
+    def rule(self) -> str:
+        ...
+    @property
+    def status(self) -> Status:
         ...
 class Grid:
     """
@@ -331,7 +350,7 @@ class SearchParams:
     weight_mode: WeightMode
     def __init__(self) -> None:
         ...
-    def validate(self) -> Status:
+    def validate(self) -> Validation:
         ...
     @property
     def beta(self) -> float:
@@ -652,7 +671,7 @@ class HhoParams:
     unknown_is_free: bool
     def __init__(self) -> None:
         ...
-    def validate(self) -> Status:
+    def validate(self) -> Validation:
         ...
     @property
     def cell_penalty(self) -> float:
@@ -809,7 +828,7 @@ class DwaLimits:
         ...
     def is_valid(self) -> bool:
         ...
-    def validate(self) -> Status:
+    def validate(self) -> Validation:
         ...
     @property
     def max_accel(self) -> float:
@@ -882,7 +901,7 @@ class DwaConfig:
         ...
     def steps(self) -> int:
         ...
-    def validate(self) -> Status:
+    def validate(self) -> Validation:
         ...
     @property
     def clearance_cap(self) -> float:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from typing import Any
+from typing import Any, Mapping
 
 import numpy as np
 
@@ -79,6 +79,21 @@ def check_bool(value: Any, name: str) -> bool:
     if not isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be True or False, got {value!r}")
     return bool(value)
+
+
+def raise_if_invalid(validation: Any, given: Mapping[str, Any], names: Mapping[str, str] | None = None) -> None:
+    """Raises ValueError("<argument> <rule>, got <value>") when a core ``validate()`` result failed.
+
+    The range checks live once, in the C++ core (its ``Validation`` names the failing member and the rule);
+    the Python layer only checks types. ``names`` maps a C++ member path ("weights.heading") to the Python
+    argument name ("heading_weight"); without an entry the last path component is used.
+    """
+    if validation.ok():
+        return
+    field = validation.field
+    name = (names or {}).get(field, field.rsplit(".", 1)[-1])
+    value = f", got {given[name]!r}" if name in given else ""
+    raise ValueError(f"{name} {validation.rule}{value}")
 
 
 def check_choice(value: Any, name: str, choices) -> Any:

@@ -8,13 +8,14 @@ C++ and returns a ``DwaCommand`` (v, w, feasible, candidates, scored, rejections
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from dataclasses import dataclass
 from typing import Any, Optional
 
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_grid, check_int, check_point, check_real
+from ._validate import check_bool, check_grid, check_int, check_point, raise_if_invalid
 
 
 @dataclass(frozen=True)
@@ -68,34 +69,23 @@ class DWAConfig:
     unknown_is_free: bool = False
 
     def __post_init__(self) -> None:
-        positive = {"max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "dt", "predict_time", "clearance_cap"}
-        nonneg = {"robot_radius", "goal_tolerance", "heading_weight", "clearance_weight", "velocity_weight",
-                  "path_weight", "k2_min", "k2_max", "lookahead"}
+        # Types are checked here; every range is checked once, by the core's DwaConfig::validate().
         for f in dataclasses.fields(self):
             val = getattr(self, f.name)
             if f.name in ("v_samples", "w_samples"):
-                check_int(val, f.name, minimum=1, maximum=1000)
+                check_int(val, f.name, minimum=-(2**31), maximum=2**31 - 1)
             elif f.name == "unknown_is_free":
                 check_bool(val, f.name)
-            elif f.name in positive:
-                check_real(val, f.name, minimum=0.0, strict=True)
-            elif f.name in nonneg:
-                check_real(val, f.name, minimum=0.0)
-            elif f.name == "yaw_rate_share":
-                check_real(val, f.name, minimum=0.0, maximum=1.0)
             else:
-                check_real(val, f.name)
-        if self.min_speed > self.max_speed:
-            raise ValueError(f"min_speed must be <= max_speed ({self.max_speed!r}), got {self.min_speed!r}")
-        if self.k2_min > self.k2_max:
-            raise ValueError(f"k2_min must be <= k2_max ({self.k2_max!r}), got {self.k2_min!r}")
-        if self.predict_time < self.dt:
-            raise ValueError(f"predict_time must be >= dt ({self.dt!r}), got {self.predict_time!r}")
-        if self.predict_time / self.dt > 10000:
-            raise ValueError(f"predict_time / dt must be <= 10000, got {self.predict_time!r} / {self.dt!r}")
+                if isinstance(val, (bool, np.bool_)) or not isinstance(val, numbers.Real):
+                    raise TypeError(f"{f.name} must be a number, got {val!r}")
+        raise_if_invalid(self._core_unchecked().validate(), dataclasses.asdict(self), _CORE_NAMES)
 
     def to_core(self) -> "_core.DwaConfig":
-        """The equivalent C++ configuration."""
+        """The equivalent C++ configuration (valid: the constructor checked it)."""
+        return self._core_unchecked()
+
+    def _core_unchecked(self) -> "_core.DwaConfig":
         c = _core.DwaConfig()
         lim = _core.DwaLimits()
         lim.max_speed, lim.min_speed = float(self.max_speed), float(self.min_speed)
@@ -112,9 +102,12 @@ class DWAConfig:
         c.k2_min, c.k2_max = float(self.k2_min), float(self.k2_max)
         c.clearance_cap, c.yaw_rate_share = float(self.clearance_cap), float(self.yaw_rate_share)
         c.lookahead, c.unknown_is_free = float(self.lookahead), bool(self.unknown_is_free)
-        if c.validate() != _core.Status.SUCCESS:  # pragma: no cover - the checks above mirror the C++ ones
-            raise ValueError(f"invalid DWAConfig: {self!r}")
         return c
+
+
+#: C++ DwaConfig member paths -> DWAConfig field names (where they differ beyond the "limits." prefix).
+_CORE_NAMES = {"weights.heading": "heading_weight", "weights.clearance": "clearance_weight",
+               "weights.velocity": "velocity_weight", "weights.path": "path_weight"}
 
 
 def _as_float_array(value: Any, name: str, cols: int) -> np.ndarray:

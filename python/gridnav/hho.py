@@ -8,7 +8,9 @@ import numpy as np
 
 from . import _core
 from .planners import GridPlanner
-from ._validate import check_bool, check_choice, check_grid, check_int, check_real
+from ._validate import check_bool, check_choice, check_grid, check_int, check_real, raise_if_invalid
+
+_INT32 = dict(minimum=-(2**31), maximum=2**31 - 1)
 
 
 #: The HHO set-up of gridnav's experiments (`gridnav reproduce`, ``simulate(method="hho")``): the paper's
@@ -61,27 +63,30 @@ class HHO(GridPlanner):
                  centered_frame: bool = True, sort_waypoints: bool = True, unknown_is_free: bool = False,
                  length_penalty: float = 0.0, encoding: str = "points", init: str = "uniform", init_spread: float = 3.0,
                  keep_feasible: bool = False):
+        # Types are checked here, ranges once in the core (HhoParams::validate()).
+        given = dict(locals())
         p = _core.HhoParams()
-        p.hawks = check_int(hawks, "hawks", minimum=2, maximum=100000)
-        p.iterations = check_int(iterations, "iterations", minimum=1, maximum=10_000_000)
-        p.waypoints = check_int(waypoints, "waypoints", minimum=1, maximum=10000)
+        p.hawks = check_int(hawks, "hawks", **_INT32)
+        p.iterations = check_int(iterations, "iterations", **_INT32)
+        p.waypoints = check_int(waypoints, "waypoints", **_INT32)
         p.seed = check_int(seed, "seed", minimum=0, maximum=2**64 - 1)
-        p.segment_penalty = check_real(segment_penalty, "segment_penalty", minimum=0.0)
-        p.cell_penalty = check_real(cell_penalty, "cell_penalty", minimum=0.0)
-        p.length_penalty = check_real(length_penalty, "length_penalty", minimum=0.0)
+        p.segment_penalty = check_real(segment_penalty, "segment_penalty")
+        p.cell_penalty = check_real(cell_penalty, "cell_penalty")
+        p.length_penalty = check_real(length_penalty, "length_penalty")
         encoding = check_choice(encoding, "encoding", ("points", "offsets"))
         p.encoding = _core.HhoEncoding.OFFSETS if encoding == "offsets" else _core.HhoEncoding.POINTS
         init = check_choice(init, "init", ("uniform", "line"))
         p.init = _core.HhoInit.LINE if init == "line" else _core.HhoInit.UNIFORM
-        p.init_spread = check_real(init_spread, "init_spread", minimum=0.0)
+        p.init_spread = check_real(init_spread, "init_spread")
         p.keep_feasible = check_bool(keep_feasible, "keep_feasible")
-        p.energy_scale = check_real(energy_scale, "energy_scale", minimum=0.0)
-        p.jump_scale = check_real(jump_scale, "jump_scale", minimum=0.0)
-        p.levy_beta = check_real(levy_beta, "levy_beta", minimum=0.0, strict=True, maximum=2.0)
-        p.levy_scale = check_real(levy_scale, "levy_scale", minimum=0.0)
+        p.energy_scale = check_real(energy_scale, "energy_scale")
+        p.jump_scale = check_real(jump_scale, "jump_scale")
+        p.levy_beta = check_real(levy_beta, "levy_beta")
+        p.levy_scale = check_real(levy_scale, "levy_scale")
         p.centered_frame = check_bool(centered_frame, "centered_frame")
         p.sort_waypoints = check_bool(sort_waypoints, "sort_waypoints")
         p.unknown_is_free = check_bool(unknown_is_free, "unknown_is_free")
+        raise_if_invalid(p.validate(), given)
         self._planner = _core.HhoPlanner(p)
 
     @property

@@ -12,7 +12,7 @@ from typing import Any, List, Optional, Union
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_choice, check_grid, check_int, check_real
+from ._validate import check_bool, check_choice, check_grid, check_int, check_real, raise_if_invalid
 from .planners import _HEURISTICS, GridPlanner, _budget_params
 
 #: The default concave-shape library, as text (format: docs/improved-astar.md, or ConcaveShapes).
@@ -139,23 +139,25 @@ class ImprovedAStar(GridPlanner):
                  shapes: Union[None, str, ConcaveShapes] = None, corner_cutting: bool = False,
                  max_expansions: Optional[int] = None, time_limit_s: Optional[float] = None,
                  unknown_is_free: bool = False):
+        given = dict(locals())
         p = _core.ImprovedParams()
         s = p.search
-        s.neighborhood = check_choice(check_int(neighborhood, "neighborhood"), "neighborhood", {4, 8, 16, 24})
-        s.beta = check_real(beta, "beta", minimum=0.0)
-        s.node_penalty = check_real(concave_penalty, "concave_penalty", minimum=0.0)
+        s.neighborhood = check_int(neighborhood, "neighborhood", minimum=-(2**31), maximum=2**31 - 1)
+        s.beta = check_real(beta, "beta")
+        s.node_penalty = check_real(concave_penalty, "concave_penalty")
         dyn = check_bool(dynamic_weight, "dynamic_weight")
         s.weight_mode = _core.WeightMode.DYNAMIC_X if dyn else _core.WeightMode.CONSTANT
         if not isinstance(heuristic, str):
             raise TypeError(f"heuristic must be a str, got {heuristic!r}")
         s.heuristic = _HEURISTICS[check_choice(heuristic.lower(), "heuristic", set(_HEURISTICS))]
-        s.weight = check_real(weight, "weight", minimum=0.0)
+        s.weight = check_real(weight, "weight")
         if not isinstance(dx_zero, str):
             raise TypeError(f"dx_zero must be a str, got {dx_zero!r}")
         s.dx_zero = _DX_ZERO[check_choice(dx_zero.lower(), "dx_zero", set(_DX_ZERO))]
         s.corner_cutting = check_bool(corner_cutting, "corner_cutting")
         s.unknown_is_free = check_bool(unknown_is_free, "unknown_is_free")
         _budget_params(s, max_expansions, time_limit_s)
+        raise_if_invalid(s.validate(), given, {"node_penalty": "concave_penalty"})  # ranges: in the core
         p.search = s
         p.concave = check_bool(concave, "concave")
         self._shapes = _shapes(shapes)

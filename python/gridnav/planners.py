@@ -7,7 +7,7 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real
+from ._validate import check_bool, check_cell, check_choice, check_grid, check_int, check_real, raise_if_invalid
 
 _HEURISTICS = {
     "auto": _core.HeuristicKind.AUTO,
@@ -66,15 +66,17 @@ class AStar(GridPlanner):
     def __init__(self, neighborhood: int = 8, corner_cutting: bool = False, heuristic: str = "auto",
                  weight: float = 1.0, max_expansions: Optional[int] = None, time_limit_s: Optional[float] = None,
                  unknown_is_free: bool = False):
+        given = dict(locals())
         p = _core.SearchParams()
-        p.neighborhood = check_choice(check_int(neighborhood, "neighborhood"), "neighborhood", {4, 8, 16, 24})
+        p.neighborhood = check_int(neighborhood, "neighborhood", minimum=-(2**31), maximum=2**31 - 1)
         p.corner_cutting = check_bool(corner_cutting, "corner_cutting")
         if not isinstance(heuristic, str):
             raise TypeError(f"heuristic must be a str, got {heuristic!r}")
         p.heuristic = _HEURISTICS[check_choice(heuristic.lower(), "heuristic", set(_HEURISTICS))]
-        p.weight = check_real(weight, "weight", minimum=0.0)
+        p.weight = check_real(weight, "weight")
         p.unknown_is_free = check_bool(unknown_is_free, "unknown_is_free")
         _budget_params(p, max_expansions, time_limit_s)
+        raise_if_invalid(p.validate(), given)  # ranges: once, in the core (SearchParams::validate())
         self._params = p
         self._planner = _core.AStarPlanner(p)
 

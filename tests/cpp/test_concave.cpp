@@ -166,7 +166,8 @@ TEST(ImprovedAStar, InvalidParams) {
 TEST(SearchParams, DxZeroRuleValidated) {
   SearchParams p;
   p.dx_zero = static_cast<DxZeroRule>(7);
-  EXPECT_EQ(p.validate(), Status::InvalidArgument);
+  EXPECT_EQ(p.validate().status, Status::InvalidArgument);
+  EXPECT_STREQ(p.validate().field, "dx_zero");
 }
 
 namespace {

@@ -13,7 +13,9 @@ TEST(Dwa, LimitsValidation) {
   DwaLimits l;
   EXPECT_TRUE(l.is_valid());
   l.max_accel = -1;
-  EXPECT_EQ(l.validate(), Status::InvalidArgument);
+  EXPECT_EQ(l.validate().status, Status::InvalidArgument);
+  EXPECT_STREQ(l.validate().field, "limits.max_accel");
+  EXPECT_STREQ(l.validate().rule, "must be finite and > 0");
   l = DwaLimits();
   l.min_speed = 1.0;
   EXPECT_FALSE(l.is_valid());
@@ -27,6 +29,10 @@ TEST(Dwa, LimitsValidation) {
   c = DwaConfig();
   c.k2_min = 2.0;
   EXPECT_FALSE(c.is_valid());
+  EXPECT_STREQ(c.validate().field, "k2_min");
+  c = DwaConfig();
+  c.weights.path = -0.1;
+  EXPECT_STREQ(c.validate().field, "weights.path");
   EXPECT_EQ(DwaConfig().steps(), 30);
 }
 

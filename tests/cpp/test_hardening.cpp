@@ -65,9 +65,13 @@ TEST(Hardening, BadParametersGiveInvalidArgument) {
   bad[5].time_limit_s = nan;
   bad[6].time_limit_s = -1.0;
   bad[7].heuristic = static_cast<HeuristicKind>(99);
+  const char* fields[] = {"neighborhood", "weight", "weight", "beta", "node_penalty", "time_limit_s", "time_limit_s",
+                          "heuristic"};
   Grid g(4, 4);
-  for (const SearchParams& sp : bad) {
-    EXPECT_EQ(sp.validate(), Status::InvalidArgument);
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const SearchParams& sp = bad[i];
+    EXPECT_EQ(sp.validate().status, Status::InvalidArgument);
+    EXPECT_STREQ(sp.validate().field, fields[i]);
     AStarPlanner p(sp);
     EXPECT_EQ(p.plan(g, {0, 0}, {3, 3}).status, Status::InvalidArgument);
     AStarPlanner ok;

@@ -183,7 +183,8 @@ TEST(HhoPlanner, BadQueriesAndParams) {
   EXPECT_EQ(same.waypoints.size(), 1u);
   HhoParams bad = small();
   bad.hawks = 1;
-  EXPECT_EQ(bad.validate(), Status::InvalidArgument);
+  EXPECT_EQ(bad.validate().status, Status::InvalidArgument);
+  EXPECT_STREQ(bad.validate().field, "hawks");
   EXPECT_EQ(p.set_params(bad), Status::InvalidArgument);
   EXPECT_EQ(p.params().hawks, 30);
   HhoPlanner q(bad);
@@ -193,7 +194,7 @@ TEST(HhoPlanner, BadQueriesAndParams) {
                  +[](HhoParams& x) { x.levy_beta = 2.5; }, +[](HhoParams& x) { x.cell_penalty = -1.0; }}) {
     HhoParams b2 = small();
     f(b2);
-    EXPECT_EQ(b2.validate(), Status::InvalidArgument);
+    EXPECT_EQ(b2.validate().status, Status::InvalidArgument);
   }
 }
 
@@ -372,6 +373,6 @@ TEST(HhoPlanner, NewParamsValidated) {
                  +[](HhoParams& x) { x.encoding = static_cast<HhoEncoding>(9); }}) {
     HhoParams b = small();
     f(b);
-    EXPECT_EQ(b.validate(), Status::InvalidArgument);
+    EXPECT_EQ(b.validate().status, Status::InvalidArgument);
   }
 }

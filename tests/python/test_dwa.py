@@ -12,7 +12,7 @@ def test_config_defaults_are_the_papers():
     assert (c.max_accel, c.dt, c.heading_weight, c.clearance_weight, c.velocity_weight, c.path_weight) == (
         0.2, 0.1, 0.05, 0.2, 0.2, 0.1)
     assert c.max_yaw_accel == 20.0
-    assert c.to_core().validate() == gridnav.Status.SUCCESS
+    assert c.to_core().validate().ok()
 
 
 @pytest.mark.parametrize("field", ["max_speed", "max_accel", "dt", "robot_radius", "heading_weight", "k2_max",
@@ -114,3 +114,13 @@ def test_property_chosen_command_is_admissible(seed, theta, v, w):
         best = dwa.best_trajectory()
         clear = [gridnav._core.clearance_exact(g, px, py, 2.0) for px, py, _ in best[:5]]
         assert min(clear) >= lim.robot_radius - 1e-9
+
+
+def test_config_errors_come_from_the_core_check():
+    # One check, in C++ (DwaConfig::validate); Python maps the member path weights.heading to heading_weight.
+    with pytest.raises(ValueError, match=r"^heading_weight must be finite and >= 0, got -0\.5$"):
+        gridnav.DWAConfig(heading_weight=-0.5)
+    v = gridnav.DWAConfig().to_core()
+    v.weights.heading = -0.5
+    res = v.validate()
+    assert not res.ok() and res.field == "weights.heading" and res.status == gridnav.Status.INVALID_ARGUMENT
