@@ -14,6 +14,7 @@ from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_ma
 from .octomap import load_octomap
 from .dwa import DWA, DWAConfig
 from .simulate import SimulationResult, simulate
+from . import registry
 
 __version__ = "0.1.0"
 
@@ -46,4 +47,5 @@ __all__ = [
     "path_metrics",
     "shortcut_path",
     "simulate",
+    "registry",
 ]

@@ -18,9 +18,7 @@ import csv
 import math
 import os
 import platform
-import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
@@ -28,6 +26,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .hho import TUNED_PARAMS
+from .runner import run_items
 
 # ---------------------------------------------------------------------------------------------------
 # Framework
@@ -67,55 +66,6 @@ class Experiment:
     make_items: Callable[[bool], List[Any]]
     run_item: Callable[[Any], Dict[str, Any]]
     reduce: Callable[[List[Any], List[Dict[str, Any]], Path, bool], Section]
-
-
-class _Progress:
-    """A minimal progress bar on stderr; silent when stderr is not a terminal."""
-
-    def __init__(self, total: int, label: str, enabled: Optional[bool] = None):
-        self.total, self.done, self.label = total, 0, label
-        self.enabled = sys.stderr.isatty() if enabled is None else enabled
-        self.t0 = time.perf_counter()
-
-    def update(self, n: int = 1) -> None:
-        self.done += n
-        if not self.enabled:
-            return
-        frac = self.done / max(self.total, 1)
-        bar = "#" * int(30 * frac)
-        el = time.perf_counter() - self.t0
-        sys.stderr.write(f"\r{self.label} [{bar:<30}] {self.done}/{self.total} {el:5.1f}s")
-        sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
-def _call(fn: Callable[[Any], Dict[str, Any]], item: Any) -> Dict[str, Any]:
-    return fn(item)
-
-
-def run_items(work: Sequence[Tuple[Callable[[Any], Dict[str, Any]], Any]], jobs: int,
-              progress: Optional[bool] = None) -> List[Dict[str, Any]]:
-    """Runs (function, item) pairs; returns results in input order. jobs=1 runs in-process."""
-    bar = _Progress(len(work), "reproduce", progress)
-    results: List[Optional[Dict[str, Any]]] = [None] * len(work)
-    try:
-        if jobs <= 1:
-            for i, (fn, item) in enumerate(work):
-                results[i] = fn(item)
-                bar.update()
-        else:
-            with ProcessPoolExecutor(max_workers=jobs) as ex:
-                futs = {ex.submit(_call, fn, item): i for i, (fn, item) in enumerate(work)}
-                for f in as_completed(futs):
-                    results[futs[f]] = f.result()
-                    bar.update()
-    finally:
-        bar.close()
-    return results  # type: ignore[return-value]
 
 
 def _fmt(v: Any) -> str:
@@ -195,7 +145,7 @@ def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
     t0 = time.perf_counter()
     items = [(e, e.make_items(quick)) for e in exps]
     work = [(e.run_item, it) for e, its in items for it in its]
-    results = run_items(work, jobs, progress)
+    results = run_items(work, jobs, progress, label="reproduce")
     sections, k = [], 0
     for e, its in items:
         sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
@@ -238,13 +188,6 @@ segment inside obstacles) was chosen by the tuning sweep of docs/hho.md on maps 
 START_CELL, GOAL_CELL = (1, 19), (19, 1)
 
 
-def improved_astar_planner():
-    """The improved A* of the seed paper (24 neighbours, L(d), concave penalty), with its defaults."""
-    from .improved import ImprovedAStar
-
-    return ImprovedAStar()
-
-
 IMPROVED_ASTAR_LABEL = "Improved A* (alone)"
 
 # Methods of the static and density tables. After issue 4 is merged, add "optimized-dwa" and "dwa"
@@ -256,17 +199,15 @@ SEEDED_STATIC = ("hho",)
 
 
 def _plan_row(method: str, grid, start, goal, seed: int, resolution: float) -> Dict[str, Any]:
-    """One global-planner run as a row: search nodes, length (m), turns, path nodes, time (s)."""
-    if method == "hho":
-        from .hho import HHO
+    """One global-planner run as a row: search nodes, length (m), turns, path nodes, time (s). `method` is a
+    navigation method of gridnav.registry ("optimized-dwa", "dwa": simulated) or a planner ("hho",
+    "improved-astar": the global planner alone)."""
+    from . import registry
 
-        r = HHO(seed=seed, **HHO_PARAMS).plan(grid, start, goal)
-    elif method == "improved-astar":
-        r = improved_astar_planner().plan(grid, start, goal)
-    elif method in ("optimized-dwa", "dwa"):
+    if method in ("optimized-dwa", "dwa"):
         return _simulate_row(method, grid, start, goal, seed, resolution)
-    else:
-        raise ValueError(f"unknown method {method!r}")
+    kwargs = {"seed": seed, **HHO_PARAMS} if method == "hho" else {}
+    r = registry.make_planner(method, **kwargs).plan(grid, start, goal)
     return {"method": method, "seed": seed, "success": bool(r.found), "search_nodes": int(r.expansions),
             "length_m": r.length * resolution if r.found else float("nan"),
             "turns": int(r.turns) if r.found else float("nan"),

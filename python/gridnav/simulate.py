@@ -14,7 +14,7 @@ from typing import Any, Callable, Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, registry
 from ._validate import check_grid, check_int, check_point, check_real
 from .dwa import DWA, DWAConfig, check_obstacles
 from .planners import AStar
@@ -44,28 +44,12 @@ class SimulationResult:
     global_expansions: int = 0    #: the initial global plan's expansions (fitness evaluations for HHO)
 
 
-# Method name -> whether the local planner is the optimised DWA. "hho" is a global planner (the HHO
-# baseline) whose path is tracked by the plain DWA, the same local tracker the "dwa" method uses.
-_METHODS = {"optimized-dwa": True, "dwa": False, "hho": False}
-
 def _global_planner(method: str, seed: int = 0) -> Any:
-    """The global planner of a method: an object with ``plan(grid, start_cell, goal_cell)``.
-
-    optimized-dwa: the improved A* of the seed paper (24 neighbours, L(d), concave penalty), as the
-    optimised-DWA paper plans its global path with an improved A*; dwa: classic 8-neighbour A*;
-    hho: the HHO baseline (seeded with ``seed``).
-    """
-    if method == "optimized-dwa":
-        from .improved import ImprovedAStar
-
-        return ImprovedAStar()
-    if method == "dwa":
-        return AStar()
-    if method == "hho":
-        from .hho import HHO, TUNED_PARAMS
-
-        return HHO(seed=seed, **TUNED_PARAMS)
-    raise ValueError(f"method must be one of {sorted(_METHODS)}, got {method!r}")
+    """The global planner of a registered method (gridnav.registry): improved A* for optimized-dwa (the
+    optimised-DWA paper plans its global path with an improved A*), classic A* for dwa, the HHO baseline
+    (seeded with ``seed``) for hho."""
+    name = registry.method(method).planner
+    return registry.make_planner(name, seed=seed) if name == "hho" else registry.make_planner(name)
 
 
 def _parse_new_obstacles(new_obstacles: Any, grid: _core.Grid) -> np.ndarray:
@@ -241,8 +225,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
         callback: called as callback(step, state) after every step.
     """
     check_grid(grid)
-    if not isinstance(method, str) or method not in _METHODS:
-        raise ValueError(f"method must be one of {sorted(_METHODS)}, got {method!r}")
+    spec = registry.method(method)
     sx, sy, sth = check_point(start, "start", 3)
     gx, gy = check_point(goal, "goal", 2)
     max_time_s = check_real(max_time_s, "max_time_s", minimum=0.0, strict=True)
@@ -290,7 +273,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                                 [], 0, np.array(disc_log).reshape(len(disc_log), len(discs), 5), new_cells,
                                 np.zeros((0, 2), dtype=np.int64), method, 0, global_expansions)
     paths = [path]
-    dwa = DWA(config, optimized=_METHODS[method])
+    dwa = DWA(config, optimized=spec.optimized_dwa)
     replans = 0
     infeasible = 0
     best_d, best_t = _remaining(path, sx, sy), 0.0

@@ -12,7 +12,6 @@ from scipy import ndimage
 
 import gridnav
 from gridnav import cli
-from gridnav.commands import plan as plan_cmd
 
 MAPS = [
     ("ros/willow_garage/willow-2010-02-18-0.10.yaml", []),
@@ -111,24 +110,18 @@ def test_start_in_obstacle_from_console_script(maps_dir):
     assert "obstacle" in p.stderr and "Traceback" not in p.stderr
 
 
-def test_optional_planners_switch_on_by_attribute(maps_dir, capsys, monkeypatch):
+def test_every_registered_planner_runs_from_the_cli(maps_dir, capsys):
     den = str(maps_dir / "movingai/dao/den312d.map")
-    monkeypatch.delattr(gridnav, "ImprovedAStar", raising=False)
-    monkeypatch.delattr(gridnav, "HHO", raising=False)
-    for name in ("improved", "hho"):
-        rc, out, err = run(capsys, ["plan", den, "--start", "1,1", "--goal", "2,2", "--planner", name])
-        assert rc == 2 and "not available in this build" in err
-
-    class Fake:
-        def plan(self, grid, start, goal):
-            return gridnav.AStar().plan(grid, start, goal)
-
-    monkeypatch.setattr(gridnav, "HHO", Fake, raising=False)
-    assert isinstance(plan_cmd.make_planner("hho"), Fake)
     grid = gridnav.load_map(den)
     s, g = far_free_pair(grid)
-    rc, out, err = run(capsys, ["plan", den, "--start", f"{s[0]},{s[1]}", "--goal", f"{g[0]},{g[1]}", "--planner", "hho"])
-    assert rc == 0, err
+    for name in gridnav.registry.planner_names():
+        rc, out, err = run(capsys, ["plan", den, "--start", f"{s[0]},{s[1]}", "--goal", f"{g[0]},{g[1]}",
+                                    "--planner", name])
+        # HHO is the only incomplete planner (a metaheuristic): it may report no path (exit 1), never an error.
+        assert rc == 0 or (name == "hho" and rc == 1 and err == ""), (name, rc, err)
+    with pytest.raises(SystemExit) as exc:  # argparse: an unknown name exits 2, listing the registered names
+        cli.main(["plan", den, "--start", "1,1", "--goal", "2,2", "--planner", "improved"])
+    assert exc.value.code == 2 and "improved-astar" in capsys.readouterr().err
 
 
 def test_no_path_exits_1(tmp_path, capsys):

@@ -113,15 +113,15 @@ def test_density_map_has_path_and_density():
 
 
 def test_progress_bar_when_enabled(capsys):
-    from gridnav.reproduce import _Progress
+    from gridnav.runner import Progress
 
-    bar = _Progress(2, "work", enabled=True)
+    bar = Progress(2, "work", enabled=True)
     bar.update()
     bar.update()
     bar.close()
     err = capsys.readouterr().err
     assert "2/2" in err and err.endswith("\n")
-    quiet = _Progress(2, "work", enabled=False)
+    quiet = Progress(2, "work", enabled=False)
     quiet.update()
     quiet.close()
     assert capsys.readouterr().err == ""

@@ -10,13 +10,12 @@ from typing import Dict, List
 
 import numpy as np
 
+from .. import registry
 from ..maps import load_map, load_scenarios, scenario_map_path
-from ..planners import AStar
 
-PLANNERS = {
-    "astar": lambda: AStar(neighborhood=8, corner_cutting=False, heuristic="octile"),
-    "dijkstra": lambda: AStar(neighborhood=8, corner_cutting=False, heuristic="zero"),
-}
+#: --planner choices: the registered planners that are optimal on the MovingAI 8-neighbour rule (no corner
+#: cutting, diagonals sqrt(2)), so their cost can be checked against the scenario's optimal length.
+PLANNERS = tuple(n for n in ("astar", "dijkstra", "jps", "jps+") if n in registry.PLANNERS)
 
 
 def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | None = None,
@@ -32,7 +31,9 @@ def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | Non
     if limit is not None:
         scens = scens[:limit]
     grid = load_map(scenario_map_path(scen_path, scens[0] if scens else None))
-    p = PLANNERS[planner]()
+    if planner not in PLANNERS:
+        raise ValueError(f"planner must be one of {', '.join(PLANNERS)}, got {planner!r}")
+    p = registry.make_planner(planner)
     times: List[float] = []
     expansions = 0
     mismatches = []
@@ -90,7 +91,7 @@ def register(sub) -> None:
     bsub = p.add_subparsers(dest="suite", metavar="SUITE", required=True)
     m = bsub.add_parser("movingai", help="run every scenario of MovingAI .scen files")
     m.add_argument("files", nargs="+", metavar="FILE.map.scen")
-    m.add_argument("--planner", choices=sorted(PLANNERS), default="astar")
+    m.add_argument("--planner", choices=PLANNERS, default="astar")
     m.add_argument("--limit", type=int, default=None, help="only the first N scenarios of each file")
     m.add_argument("--repeat", type=int, default=1,
                    help="plan each scenario N times; its time is the median of the N runs (default 1)")

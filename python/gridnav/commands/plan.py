@@ -10,34 +10,10 @@ from typing import Any, Dict, Tuple
 
 import numpy as np
 
-from .. import _core
+from .. import _core, registry
 from ..maps import load_map
-from ..planners import AStar
-
-#: Planner names accepted by --planner.
-PLANNER_NAMES = ("astar", "astar24", "improved", "hho")
-
-# Planners written elsewhere in the project: --planner name -> attribute of the gridnav package.
-_OPTIONAL_PLANNERS = {"improved": "ImprovedAStar", "hho": "HHO"}
 
 _OCTOMAP_EXTS = (".bt", ".ot")
-
-
-def make_planner(name: str) -> Any:
-    """The planner object for a --planner name; a clear error when this build lacks it."""
-    if name == "astar":
-        return AStar(neighborhood=8)
-    if name == "astar24":
-        return AStar(neighborhood=24)
-    if name in _OPTIONAL_PLANNERS:
-        import gridnav
-
-        cls = getattr(gridnav, _OPTIONAL_PLANNERS[name], None)
-        if cls is None:
-            raise ValueError(f"planner {name!r} is not available in this build of gridnav "
-                             f"(no gridnav.{_OPTIONAL_PLANNERS[name]})")
-        return cls()
-    raise ValueError(f"--planner must be one of {', '.join(PLANNER_NAMES)}, got {name!r}")
 
 
 def _parse_xy(text: str, flag: str, world: bool) -> Tuple[float, float]:
@@ -100,7 +76,7 @@ def _run(args) -> int:
     world = bool(args.world)
     start_xy = _parse_xy(args.start, "--start", world)
     goal_xy = _parse_xy(args.goal, "--goal", world)
-    planner = make_planner(args.planner)
+    planner = registry.make_planner(args.planner)
     grid = _load(args)
     start = _endpoint(grid, start_xy, world, "start")
     goal = _endpoint(grid, goal_xy, world, "goal")
@@ -195,7 +171,8 @@ def register(sub) -> None:
     p.add_argument("--start", required=True, metavar="X,Y", help="start cell (or world metres with --world)")
     p.add_argument("--goal", required=True, metavar="X,Y", help="goal cell (or world metres with --world)")
     p.add_argument("--world", action="store_true", help="--start/--goal are world coordinates in metres")
-    p.add_argument("--planner", default="astar", choices=PLANNER_NAMES, help="default: astar (8-neighbour)")
+    p.add_argument("--planner", default="astar", choices=registry.planner_names(),
+                   help="a registered planner (gridnav.registry); default: astar (8-neighbour)")
     p.add_argument("--plot", metavar="OUT.png", default=None, help="write a figure of the plan")
     p.add_argument("--json", action="store_true", help="machine-readable output (includes the path)")
     p.add_argument("--z-min", type=float, default=None, help="OctoMap height band, lower end (m)")

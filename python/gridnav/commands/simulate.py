@@ -11,7 +11,9 @@ import numpy as np
 
 from .plan import _load
 
-METHODS = ("optimized-dwa", "dwa", "hho")
+from .. import registry
+
+METHODS = registry.method_names()
 
 
 def _floats(text: str, flag: str, *counts: int):
