@@ -66,6 +66,28 @@ struct TableW {
   double operator()(int x, int y) const { return table[std::abs((use_x ? x : y) - goal)]; }
 };
 
+// Move-cost policies. UniformCost: the move's length (the exact-tie machinery of prepare() applies).
+// CellCost: the length times 1 + cost_penalty * c / 252 with c the highest nav2 cost among the cells the move's
+// segment crosses (SearchParams::cost_penalty; nav2 Smac 2D's Node2D::getTraversalCost).
+struct UniformCost {
+  static constexpr bool kUniform = true;
+  double operator()(int /*m*/, std::size_t /*src*/, double length) const { return length; }
+  double factor(int /*m*/, std::size_t /*src*/) const { return 1.0; }
+};
+struct CellCost {
+  static constexpr bool kUniform = false;
+  const std::uint8_t* cost;    // row-major nav2 costs of the grid
+  const std::int32_t* off;     // crossed-cell grid-index offsets, all moves
+  const std::int32_t* begin;   // per move: its range in off
+  const double* table;         // 1 + cost_penalty * min(c, 252) / 252, per cost value
+  double factor(int m, std::size_t src) const {
+    std::uint8_t c = 0;
+    for (std::int32_t j = begin[m]; j < begin[m + 1]; ++j) c = std::max(c, cost[src + off[j]]);
+    return table[c];
+  }
+  double operator()(int m, std::size_t src, double length) const { return length * factor(m, src); }
+};
+
 struct NoPenalty {
   double operator()(int, int) const { return 0.0; }
 };
@@ -133,6 +155,7 @@ Validation SearchParams::validate() const {
   if (!nonneg(weight)) return Validation::fail("weight", "must be finite and >= 0");
   if (!nonneg(beta)) return Validation::fail("beta", "must be finite and >= 0");
   if (!nonneg(node_penalty)) return Validation::fail("node_penalty", "must be finite and >= 0");
+  if (!nonneg(cost_penalty)) return Validation::fail("cost_penalty", "must be finite and >= 0");
   if (!nonneg(time_limit_s)) return Validation::fail("time_limit_s", "must be finite and >= 0");
   if (static_cast<int>(heuristic) > static_cast<int>(HeuristicKind::Chebyshev))
     return Validation::fail("heuristic", "must be a HeuristicKind");
@@ -159,6 +182,9 @@ Status AStarPlanner::set_params(const SearchParams& params) {
   params_status_ = Status::Success;
   nbh_ = n;
   cached_revision_ = 0;  // offsets depend on the neighbourhood radius: rebuild on next plan
+  cross_width_ = -1;     // crossed-cell offsets too
+  for (int c = 0; c < 256; ++c)
+    cost_factor_[c] = 1.0 + params_.cost_penalty * std::min(c, int(kCostMaxNonLethal)) / double(kCostMaxNonLethal);
   return Status::Success;
 }
 
@@ -279,11 +305,22 @@ void fail(PlanResult& out, Status s, const char* fmt, int a, int b, int c, int d
   out.message = buf;
 }
 
-bool check_endpoint(const Grid& grid, Cell2 c, bool unknown_free, PlanResult& out, Status s, const char* what) {
-  char fmt[160];
+bool check_endpoint(const Grid& grid, const Costmap* costmap, Cell2 c, bool unknown_free, PlanResult& out, Status s,
+                    Status inscribed, const char* what) {
+  char fmt[200];
   if (!grid.in_bounds(c.x, c.y)) {
     std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is outside the %%d x %%d grid", what);
     fail(out, s, fmt, c.x, c.y, grid.width(), grid.height());
+    return false;
+  }
+  if (costmap != nullptr && costmap->cost(c.x, c.y) == kCostInscribed) {
+    // Its own status: the cell is free, but the robot's disc there would cover an obstacle cell's centre.
+    std::snprintf(fmt, sizeof fmt,
+                  "%s (%%d, %%d) is in inscribed space: %%d mm from the nearest obstacle cell, within the robot "
+                  "radius of %%d mm",
+                  what);
+    fail(out, inscribed, fmt, c.x, c.y, static_cast<int>(std::lround(costmap->distance(c.x, c.y) * 1e3)),
+         static_cast<int>(std::lround(costmap->params().robot_radius_m * 1e3)));
     return false;
   }
   if (!grid.is_free(c.x, c.y, unknown_free)) {
@@ -298,6 +335,16 @@ bool check_endpoint(const Grid& grid, Cell2 c, bool unknown_free, PlanResult& ou
 
 void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out,
                         const std::uint8_t* penalty_mask) {
+  plan_impl(grid, nullptr, start, goal, out, penalty_mask);
+}
+
+void AStarPlanner::plan(const Costmap& costmap, Cell2 start, Cell2 goal, PlanResult& out,
+                        const std::uint8_t* penalty_mask) {
+  plan_impl(costmap.grid(), &costmap, start, goal, out, penalty_mask);
+}
+
+void AStarPlanner::plan_impl(const Grid& grid, const Costmap* costmap, Cell2 start, Cell2 goal, PlanResult& out,
+                             const std::uint8_t* penalty_mask) {
   const auto t0 = std::chrono::steady_clock::now();
   out.path.clear();
   out.waypoints.clear();
@@ -306,6 +353,7 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
   out.metrics = PathMetrics{};
   out.message.clear();
   out.status = Status::NoPath;
+  out.set_geometry(grid);
   auto finish = [&]() {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -318,10 +366,24 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
     fail(out, Status::InvalidStart, "the grid is empty (%d x %d)%.0d%.0d", grid.width(), grid.height(), 0, 0);
     return finish();
   }
-  if (!check_endpoint(grid, start, params_.unknown_is_free, out, Status::InvalidStart, "start")) return finish();
-  if (!check_endpoint(grid, goal, params_.unknown_is_free, out, Status::InvalidGoal, "goal")) return finish();
+  if (!check_endpoint(grid, costmap, start, params_.unknown_is_free, out, Status::InvalidStart,
+                      Status::StartInInscribed, "start"))
+    return finish();
+  if (!check_endpoint(grid, costmap, goal, params_.unknown_is_free, out, Status::InvalidGoal, Status::GoalInInscribed,
+                      "goal"))
+    return finish();
 
   prepare(grid);
+  if (costmap != nullptr && cross_width_ != grid.width()) {
+    // Crossed cells of each move (its segment's interior; the target for 4/8 neighbours) as grid-index offsets.
+    move_cross_off_.clear();
+    move_cross_begin_.assign(1, 0);
+    for (const Move& m : nbh_.moves()) {
+      for (const Cell2& c : swept_cells(m.dx, m.dy, false)) move_cross_off_.push_back(c.y * grid.width() + c.x);
+      move_cross_begin_.push_back(static_cast<std::int32_t>(move_cross_off_.size()));
+    }
+    cross_width_ = grid.width();
+  }
   HeuristicKind hk = params_.heuristic;
   if (hk == HeuristicKind::Auto) {
     hk = nbh_.size() == 4 ? HeuristicKind::Manhattan
@@ -351,13 +413,22 @@ void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& o
   const bool penal = penalty_mask != nullptr && params_.node_penalty > 0.0;
   const MaskPenalty mp{penalty_mask, grid.width(), params_.node_penalty};
 
-  // Dispatch: heuristic x weight x penalty. Each combination is one instantiation of run().
+  const CellCost cc{costmap != nullptr ? costmap->costs() : nullptr, move_cross_off_.data(), move_cross_begin_.data(),
+                    cost_factor_};
+
+  // Dispatch: heuristic x weight x penalty x move cost. Each combination is one instantiation of run().
   auto with_h = [&](const auto& h) {
     auto with_w = [&](const auto& w) {
+      auto with_p = [&](const auto& p) {
+        if (costmap != nullptr)
+          run(grid, start, goal, out, h, w, p, cc);
+        else
+          run(grid, start, goal, out, h, w, p, UniformCost{});
+      };
       if (penal)
-        run(grid, start, goal, out, h, w, mp);
+        with_p(mp);
       else
-        run(grid, start, goal, out, h, w, NoPenalty{});
+        with_p(NoPenalty{});
     };
     if (tabulated)
       with_w(tw);
@@ -501,9 +572,9 @@ inline AStarPlanner::HeapEntry AStarPlanner::heap_pop() {
   return top;
 }
 
-template <class H, class W, class P>
-void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w,
-                       const P& pen) {
+template <class H, class W, class P, class C>
+void AStarPlanner::run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w,
+                       const P& pen, const C& move_cost) {
   // 1. New search number: stamps from earlier searches read as "unvisited".
   if (search_ >= (std::numeric_limits<std::uint32_t>::max() - 3u) / 2u) {
     for (NodeState& n : nodes_) n.stamp = 0;
@@ -569,6 +640,8 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
     ++expansions;
     const int cy = static_cast<int>(div_pw(e.index)) - pad, cx = static_cast<int>(e.index - (cy + pad) * pw) - pad;
     const double g = cur.g;
+    const std::size_t src = static_cast<std::size_t>(cy) * static_cast<std::size_t>(grid.width()) +
+                            static_cast<std::size_t>(cx);  // grid index (crossed-cell costs)
     HeapKey bound = heap_key(e);  // a successor better than this goes on the stack (keeps it sorted)
     // 4. Relax every legal move (the cell's mask: swept cells were checked in prepare()), in move order.
     for (std::uint32_t mm = cur.info & kMoveBits; mm != 0; mm &= mm - 1) {
@@ -576,7 +649,7 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
       const std::uint32_t q = e.index + static_cast<std::uint32_t>(moff[m]);
       NodeState& nq = nodes[q];
       if (nq.stamp == closed_stamp) continue;
-      const double ng = g + mcost[m];
+      const double ng = g + move_cost(m, src, mcost[m]);
       const bool was_open = nq.stamp == open_stamp;
       if (was_open && ng >= nq.g) continue;
       nq.g = ng;
@@ -617,17 +690,28 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
   out.status = Status::Success;
   std::uint32_t counts[24] = {};
   std::uint32_t q = gidx;
+  const std::vector<Move>& moves = nbh_.moves();
+  double weighted = 0.0;  // costmap planning: sum of exact move lengths times their cost factors
   while (q != s) {
     const int py = static_cast<int>(q / pw), px = static_cast<int>(q - py * pw);
     out.path.push_back({px - pad, py - pad});
     const std::uint32_t m = nodes[q].info >> kParentShift;
     ++counts[m];
     q = q - static_cast<std::uint32_t>(moff[m]);
+    if (!C::kUniform) {
+      const int qy = static_cast<int>(q / pw) - pad, qx = static_cast<int>(q - (qy + pad) * pw) - pad;
+      const std::size_t src = static_cast<std::size_t>(qy) * static_cast<std::size_t>(grid.width()) +
+                              static_cast<std::size_t>(qx);
+      weighted += moves[m].cost * move_cost.factor(static_cast<int>(m), src);
+    }
   }
   out.path.push_back(start);
   std::reverse(out.path.begin(), out.path.end());
+  if (!C::kUniform) {
+    out.cost = weighted;
+    return;
+  }
   double straight = 0.0, diagonal = 0.0, other = 0.0;
-  const std::vector<Move>& moves = nbh_.moves();
   for (std::size_t m = 0; m < moves.size(); ++m) {
     if (counts[m] == 0) continue;
     const int adx = std::abs(moves[m].dx), ady = std::abs(moves[m].dy);
@@ -644,6 +728,13 @@ void AStarPlanner::run(const Grid& /*grid*/, Cell2 start, Cell2 goal, PlanResult
 PlanResult astar(const Grid& grid, Cell2 start, Cell2 goal, const SearchParams& params) {
   AStarPlanner p(params);
   return p.plan(grid, start, goal);
+}
+
+PlanResult astar(const Costmap& costmap, Cell2 start, Cell2 goal, const SearchParams& params) {
+  AStarPlanner p(params);
+  PlanResult r;
+  p.plan(costmap, start, goal, r);
+  return r;
 }
 
 }  // namespace gridnav

@@ -83,20 +83,23 @@ bool segment_clear(const Grid& grid, Cell2 a, Cell2 b, double clearance, bool un
 }
 
 Status shortcut_path(const Grid& grid, const std::vector<Cell2>& path, std::vector<Cell2>& out, double clearance,
-                     bool unknown_is_free) {
+                     bool unknown_is_free, const Grid* keep_out) {
   out.clear();
   if (!std::isfinite(clearance) || clearance < 0.0) return Status::InvalidArgument;
+  if (keep_out != nullptr && (keep_out->width() != grid.width() || keep_out->height() != grid.height()))
+    return Status::InvalidArgument;
   for (const Cell2& p : path)
     if (!grid.in_bounds(p.x, p.y)) return Status::InvalidArgument;
   if (path.empty()) return Status::Success;
   const std::size_t n = path.size();
   // Per move of the input: its clearance capped at `clearance`, and whether it touches a blocked square.
   std::vector<double> move_cl(n > 1 ? n - 1 : 0);
-  std::vector<char> move_touch(move_cl.size());
+  std::vector<char> move_touch(move_cl.size()), move_keep(move_cl.size());
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double d = blocked_distance_within(grid, path[k], path[k + 1], clearance, unknown_is_free);
     move_cl[k] = std::isinf(d) ? clearance : d;
     move_touch[k] = d == 0.0;
+    move_keep[k] = keep_out != nullptr && !segment_clear(*keep_out, path[k], path[k + 1], 0.0, unknown_is_free);
   }
   out.push_back(path[0]);
   std::size_t i = 0;
@@ -107,14 +110,18 @@ Status shortcut_path(const Grid& grid, const std::vector<Cell2>& path, std::vect
     std::size_t j = i + 1;
     double need = move_cl[i];
     bool touched = move_touch[i] != 0;
+    bool kept = move_keep[i] != 0;  // a replaced move touched keep_out: so may the shortcut
     while (j + 1 < n) {
       const double need_next = std::min(need, move_cl[j]);
       const bool touched_next = touched || move_touch[j] != 0;
+      const bool kept_next = kept || move_keep[j] != 0;
       const double d = blocked_distance_within(grid, path[i], path[j + 1], need_next, unknown_is_free);
-      const bool ok = need_next > 0.0 ? (d >= need_next) : (std::isinf(d) || touched_next);
+      bool ok = need_next > 0.0 ? (d >= need_next) : (std::isinf(d) || touched_next);
+      if (ok && keep_out != nullptr && !kept_next) ok = segment_clear(*keep_out, path[i], path[j + 1], 0.0, unknown_is_free);
       if (!ok) break;
       need = need_next;
       touched = touched_next;
+      kept = kept_next;
       ++j;
     }
     out.push_back(path[j]);

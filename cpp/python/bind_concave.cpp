@@ -68,7 +68,8 @@ void bind_concave(py::module_& m) {
       .def(py::init(&ImprovedParams::paper))
       .def_readwrite("search", &ImprovedParams::search)
       .def_readwrite("concave", &ImprovedParams::concave)
-      .def_readwrite("window", &ImprovedParams::window);
+      .def_readwrite("window", &ImprovedParams::window)
+      .def_readwrite("exempt_endpoint_pockets", &ImprovedParams::exempt_endpoint_pockets);
 
   py::class_<ImprovedAStarPlanner>(m, "ImprovedAStarPlanner")
       .def(py::init<const ImprovedParams&, const ConcaveLibrary&>(), py::arg("params"), py::arg("library"))
@@ -91,7 +92,18 @@ void bind_concave(py::module_& m) {
             }
             return r;
           },
-          py::arg("grid"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"));
+          py::arg("grid"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"))
+      .def(
+          "plan",
+          [](ImprovedAStarPlanner& p, const Costmap& c, int sx, int sy, int gx, int gy) {
+            PlanResult r;
+            {
+              py::gil_scoped_release release;
+              p.plan(c, Cell2{sx, sy}, Cell2{gx, gy}, r);
+            }
+            return r;
+          },
+          py::arg("costmap"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"));
 }
 
 }  // namespace gridnav_py

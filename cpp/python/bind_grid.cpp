@@ -132,6 +132,106 @@ int as_index(const py::handle& v, const char* name) {
   return static_cast<int>(x);
 }
 
+// (N, 2) float array of anything array-like with 2 columns (or a single pair), finite.
+py::array_t<double, py::array::c_style> as_xy(const py::handle& obj, const char* name) {
+  py::module_ np = py::module_::import("numpy");
+  py::array a = py::array::ensure(obj);
+  if (!a) throw py::type_error(std::string(name) + " must be an (N, 2) array of numbers");
+  const char kind = a.dtype().kind();
+  if (kind != 'i' && kind != 'u' && kind != 'f')
+    throw py::type_error(std::string(name) + " must be an (N, 2) numeric array, got dtype " + std::string(py::str(a.dtype())));
+  if (a.ndim() == 1 && a.shape(0) == 2) a = a.attr("reshape")(1, 2);
+  if (a.ndim() == 1 && a.shape(0) == 0) a = a.attr("reshape")(0, 2);
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(name) + " must have shape (N, 2), got " + std::string(py::str(py::tuple(a.attr("shape")))));
+  auto out = py::array_t<double, py::array::c_style>::ensure(np.attr("ascontiguousarray")(a, "float64"));
+  if (!py::cast<bool>(np.attr("isfinite")(out).attr("all")()))
+    throw py::value_error(std::string(name) + " contains NaN or inf");
+  return out;
+}
+
+py::array_t<double> cells_to_world_array(const Grid& g, const py::object& cells) {
+  auto c = as_xy(cells, "cells");
+  const py::ssize_t n = c.shape(0);
+  py::array_t<double> out({n, static_cast<py::ssize_t>(2)});
+  const double* s = c.data();
+  double* d = out.mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Point2 p = g.cell_to_world(s[2 * i], s[2 * i + 1]);
+    d[2 * i] = p.x;
+    d[2 * i + 1] = p.y;
+  }
+  return out;
+}
+
+py::array_t<std::int64_t> world_to_cells_array(const Grid& g, const py::object& points) {
+  auto c = as_xy(points, "points");
+  const py::ssize_t n = c.shape(0);
+  py::array_t<std::int64_t> out({n, static_cast<py::ssize_t>(2)});
+  const double* s = c.data();
+  std::int64_t* d = out.mutable_data();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Cell2 q = g.world_to_cell({s[2 * i], s[2 * i + 1]});
+    d[2 * i] = q.x;
+    d[2 * i + 1] = q.y;
+  }
+  return out;
+}
+
+Grid from_occupancy_grid(const py::object& data_obj, const py::object& width_obj, const py::object& height_obj,
+                         const py::object& resolution_obj, const py::object& origin_obj, const py::object& lethal_obj) {
+  const int width = as_index(width_obj, "width"), height = as_index(height_obj, "height");
+  if (width <= 0 || height <= 0)
+    throw py::value_error("width and height must be > 0, got " + std::to_string(width) + " x " + std::to_string(height));
+  const double resolution = as_real(resolution_obj, "resolution", true);
+  const int lethal = as_index(lethal_obj, "lethal_threshold");
+  if (lethal < 1 || lethal > 100) throw py::value_error("lethal_threshold must be in 1..100, got " + std::to_string(lethal));
+  double origin[3] = {0.0, 0.0, 0.0};
+  {
+    if (py::isinstance<py::str>(origin_obj) || !py::isinstance<py::sequence>(origin_obj))
+      throw py::type_error("origin must be (x, y) or (x, y, yaw), got " + std::string(py::repr(origin_obj)));
+    py::sequence seq = py::reinterpret_borrow<py::sequence>(origin_obj);
+    if (seq.size() != 2 && seq.size() != 3)
+      throw py::value_error("origin must be (x, y) or (x, y, yaw), got " + std::string(py::repr(origin_obj)));
+    for (std::size_t i = 0; i < seq.size(); ++i) origin[i] = as_real(seq[i], "origin", false);
+  }
+  py::array a = py::array::ensure(data_obj);
+  if (!a || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
+    throw py::type_error("data must be an integer array (nav_msgs/OccupancyGrid int8), got " +
+                         std::string(py::str(py::type::of(data_obj).attr("__name__"))));
+  py::module_ np = py::module_::import("numpy");
+  auto flat = py::array_t<std::int64_t, py::array::c_style>::ensure(np.attr("ascontiguousarray")(a, "int64").attr("reshape")(-1));
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  if (static_cast<std::size_t>(flat.shape(0)) != n)
+    throw py::value_error("data has " + std::to_string(flat.shape(0)) + " values, width * height = " + std::to_string(width) +
+                          " * " + std::to_string(height) + " = " + std::to_string(n));
+  Grid g(width, height, resolution, Point2{origin[0], origin[1]}, origin[2], kFree);
+  const std::int64_t* v = flat.data();
+  std::uint8_t* cells = g.mutable_data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t x = v[i];
+    if (x != -1 && (x < 0 || x > 100))
+      throw py::value_error("data[" + std::to_string(i) + "] = " + std::to_string(x) + ": OccupancyGrid values are -1 or 0..100");
+    cells[i] = x == -1 ? kUnknown : (x >= lethal ? kOccupied : kFree);
+  }
+  g.touch();
+  return g;
+}
+
+py::dict to_occupancy_grid(const Grid& g) {
+  py::array_t<std::int8_t> data(static_cast<py::ssize_t>(g.size()));
+  std::int8_t* d = data.mutable_data();
+  const std::uint8_t* c = g.data();
+  for (std::size_t i = 0; i < g.size(); ++i) d[i] = c[i] == kFree ? 0 : (c[i] == kOccupied ? 100 : -1);
+  py::dict out;
+  out["data"] = data;
+  out["width"] = g.width();
+  out["height"] = g.height();
+  out["resolution"] = g.resolution();
+  out["origin"] = py::make_tuple(g.origin().x, g.origin().y, g.origin_yaw());
+  return out;
+}
+
 }  // namespace
 
 void bind_status(py::module_& m) {
@@ -142,7 +242,9 @@ void bind_status(py::module_& m) {
       .value("INVALID_GOAL", Status::InvalidGoal)
       .value("BUDGET_EXCEEDED", Status::BudgetExceeded)
       .value("INVALID_ARGUMENT", Status::InvalidArgument)
-      .value("PARSE_ERROR", Status::ParseError);
+      .value("PARSE_ERROR", Status::ParseError)
+      .value("START_IN_INSCRIBED", Status::StartInInscribed)
+      .value("GOAL_IN_INSCRIBED", Status::GoalInInscribed);
   py::class_<Validation>(m, "Validation",
                          "Result of a parameter check: status, and the failing field (C++ member path) and rule.")
       .def_readonly("status", &Validation::status)
@@ -234,6 +336,20 @@ void bind_grid(py::module_& m) {
              g.set(xi, yi, static_cast<std::uint8_t>(state));
            },
            py::arg("x"), py::arg("y"), py::arg("state"), "sets one cell (modifies this grid in place)")
+      .def("cells_to_world", &cells_to_world_array, py::arg("cells"),
+           "(N, 2) float64 world coordinates (m) of the centres of (N, 2) cells (x, y); float (continuous) cell\n"
+           "coordinates c map to origin + R(yaw) ((c + 0.5) * resolution). Vectorised; a single (x, y) gives (1, 2).")
+      .def("world_to_cells", &world_to_cells_array, py::arg("points"),
+           "(N, 2) int64 cells (x, y) containing the (N, 2) world points (m); may be out of bounds (check in_bounds).")
+      .def_static("from_occupancy_grid", &from_occupancy_grid, py::arg("data"), py::arg("width"), py::arg("height"),
+                  py::arg("resolution"), py::arg("origin") = py::make_tuple(0.0, 0.0, 0.0),
+                  py::arg("lethal_threshold") = 100,
+                  "Grid from ROS nav_msgs/OccupancyGrid data: int8 row-major from cell (0, 0) at the origin (x right,\n"
+                  "y up, as the Grid), -1 unknown, 0..100 occupancy. As nav2's static layer: -1 -> UNKNOWN,\n"
+                  ">= lethal_threshold -> OCCUPIED, else FREE. origin: (x, y) or (x, y, yaw), metres / radians.")
+      .def("to_occupancy_grid", &to_occupancy_grid,
+           "dict of nav_msgs/OccupancyGrid fields: data (int8, width * height, row-major: 0 free, 100 occupied,\n"
+           "-1 unknown), width, height, resolution, origin (x, y, yaw). Grid.from_occupancy_grid(**d) == grid.")
       .def_property_readonly("revision", &Grid::revision, "changes whenever the content changes")
       .def("__eq__",
            [](const Grid& a, const Grid& b) {

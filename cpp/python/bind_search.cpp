@@ -31,6 +31,8 @@ void bind_search(py::module_& m) {
       .def_readwrite("dx_zero", &SearchParams::dx_zero)
       .def_readwrite("node_penalty", &SearchParams::node_penalty)
       .def_readwrite("unknown_is_free", &SearchParams::unknown_is_free)
+      .def_readwrite("cost_penalty", &SearchParams::cost_penalty,
+                     "costmap planning: move cost = length * (1 + cost_penalty * c / 252) (nav2 Smac 2D)")
       .def_readwrite("max_expansions", &SearchParams::max_expansions)
       .def_readwrite("time_limit_s", &SearchParams::time_limit_s)
       .def("validate", &SearchParams::validate);
@@ -58,12 +60,35 @@ void bind_search(py::module_& m) {
             return cells_to_array(r.path);
           },
           "(N, 2) array of (x, y) cells, start and goal included (float waypoints for HHO); empty when not found")
-      .def_readonly("cost", &PlanResult::cost, "sum of move costs, cells")
+      .def_readonly("cost", &PlanResult::cost,
+                    "sum of move costs, cells (on a costmap: lengths weighted by 1 + cost_penalty * c / 252)")
       .def_readonly("expansions", &PlanResult::expansions, "nodes taken off the open list and expanded")
       .def_readonly("time_s", &PlanResult::time_s, "wall-clock search time, seconds")
       .def_readonly("message", &PlanResult::message, "readable reason when not found")
       .def_readonly("metrics", &PlanResult::metrics)
       .def_property_readonly("length", [](const PlanResult& r) { return r.metrics.length; }, "path length, cells")
+      .def_property_readonly("length_m", &PlanResult::length_m, "path length, metres (length * resolution_m)")
+      .def_readonly("resolution_m", &PlanResult::resolution_m, "metres per cell of the grid planned on")
+      .def_property_readonly(
+          "path_world",
+          [](const PlanResult& r) {
+            // The path's cell centres (or continuous waypoints) in world metres, with the planned grid's geometry.
+            const bool cont = !r.waypoints.empty();
+            const std::size_t n = cont ? r.waypoints.size() : r.path.size();
+            py::array_t<double> a({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(2)});
+            auto o = a.mutable_unchecked<2>();
+            Grid geo(0, 0, r.resolution_m, r.origin, r.origin_yaw_rad);
+            for (std::size_t i = 0; i < n; ++i) {
+              const Point2 p = cont ? geo.cell_to_world(r.waypoints[i].x, r.waypoints[i].y)
+                                    : geo.cell_to_world(r.path[i].x, r.path[i].y);
+              o(i, 0) = p.x;
+              o(i, 1) = p.y;
+            }
+            return a;
+          },
+          "(N, 2) float64 path in world metres (cell centres), from the geometry of the grid planned on")
+      .def("_set_geometry", &PlanResult::set_geometry, py::arg("grid"),
+           "records the grid's resolution, origin and yaw (planners do; for length_m and path_world)")
       .def_property_readonly("nodes", [](const PlanResult& r) { return r.metrics.nodes; }, "path vertices")
       .def_property_readonly("turns", [](const PlanResult& r) { return r.metrics.turns; }, "heading changes")
       .def_property_readonly("turning_angle_deg", [](const PlanResult& r) { return r.metrics.turning_angle_deg; },
@@ -101,6 +126,17 @@ void bind_search(py::module_& m) {
             return r;
           },
           py::arg("grid"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"), py::arg("penalty_mask") = py::none())
+      .def(
+          "plan",
+          [](AStarPlanner& p, const Costmap& c, int sx, int sy, int gx, int gy) {
+            PlanResult r;
+            {
+              py::gil_scoped_release release;
+              p.plan(c, Cell2{sx, sy}, Cell2{gx, gy}, r);
+            }
+            return r;
+          },
+          py::arg("costmap"), py::arg("sx"), py::arg("sy"), py::arg("gx"), py::arg("gy"))
       .def_property_readonly("state_bytes", &AStarPlanner::state_bytes);
 
   m.def(
@@ -114,7 +150,7 @@ void bind_search(py::module_& m) {
   m.def(
       "shortcut_path",
       [](const Grid& g, py::array_t<std::int64_t, py::array::c_style | py::array::forcecast> cells, double clearance,
-         bool unknown_is_free) {
+         bool unknown_is_free, const Grid* keep_out) {
         if (cells.ndim() != 2 || (cells.shape(1) != 2 && cells.shape(0) != 0))
           throw py::value_error("path must be an (N, 2) array");
         std::vector<Cell2> in(static_cast<std::size_t>(cells.shape(0)));
@@ -129,13 +165,14 @@ void bind_search(py::module_& m) {
         Status st;
         {
           py::gil_scoped_release release;
-          st = shortcut_path(g, in, out, clearance, unknown_is_free);
+          st = shortcut_path(g, in, out, clearance, unknown_is_free, keep_out);
         }
         if (st != Status::Success) throw py::value_error("shortcut_path: a cell is outside the grid or clearance is invalid");
         return cells_to_array(out);
       },
       py::arg("grid"), py::arg("path"), py::arg("clearance") = 0.0, py::arg("unknown_is_free") = false,
-      "line-of-sight shortcutting of an (N, 2) cell path (include/gridnav/path_smoothing.hpp)");
+      py::arg("keep_out") = nullptr,
+      "line-of-sight shortcutting of an (N, 2) cell path, clearance in cells (include/gridnav/path_smoothing.hpp)");
   m.def(
       "segment_clear",
       [](const Grid& g, int ax, int ay, int bx, int by, double clearance, bool unknown_is_free) {

@@ -5,6 +5,7 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "gridnav compiled core (private: use the gridnav package)";
   gridnav_py::bind_status(m);
   gridnav_py::bind_grid(m);
+  gridnav_py::bind_costmap(m);
   gridnav_py::bind_search(m);
   gridnav_py::bind_movingai(m);
   gridnav_py::bind_concave(m);

@@ -70,6 +70,10 @@ struct ImprovedParams {
   SearchParams search;
   bool concave = true;  ///< detect concave pockets and add search.node_penalty (sigma) to f* of their cells
   int window = 7;       ///< detector window, cells (odd or even, >= 3)
+  /// No sigma inside the pocket that holds the start or the goal: the 4-connected region of flagged cells
+  /// around each end is exempted for that query (gridnav's fix; the paper penalises every flagged node, so a
+  /// goal in a pocket makes the search exhaust everything cheaper than f* + sigma first). false = the paper.
+  bool exempt_endpoint_pockets = true;
   /// The paper's setting: 24 neighbours, Euclidean h, L(d) with beta 0.5, sigma 10, concave on.
   static ImprovedParams paper();
 };
@@ -91,6 +95,9 @@ class ImprovedAStarPlanner {
   PlanResult plan(const Grid& grid, Cell2 start, Cell2 goal);
   /// As plan(), reusing `out`'s capacity.
   void plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out);
+  /// Plans on a costmap (AStarPlanner::plan(const Costmap&, ...)); pockets are detected on its blocked view
+  /// (lethal and inscribed cells), i.e. in the robot's configuration space.
+  void plan(const Costmap& costmap, Cell2 start, Cell2 goal, PlanResult& out);
   /// The concave mask used for the last planned grid (row-major bytes; empty before the first plan).
   const std::vector<std::uint8_t>& mask() const { return mask_; }
   /// Seconds spent in the detector during the last plan() call (0 when the cached mask was reused).
@@ -98,8 +105,12 @@ class ImprovedAStarPlanner {
 
  private:
   ImprovedParams params_;
+  void plan_impl(const Grid& grid, const Costmap* costmap, Cell2 start, Cell2 goal, PlanResult& out);
+  void exempt_pocket(Cell2 c, int w, int h);
+
   ConcaveLibrary library_;
   AStarPlanner astar_;
+  std::vector<std::uint32_t> exempted_;  // mask cells cleared for the current query (restored after it)
   Status status_ = Status::Success;
   std::vector<std::uint8_t> mask_;
   std::uint64_t mask_revision_ = 0;

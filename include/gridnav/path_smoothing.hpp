@@ -29,7 +29,10 @@ bool segment_clear(const Grid& grid, Cell2 a, Cell2 b, double clearance = 0.0, b
 /// Returns InvalidArgument (and leaves `out` empty) when a vertex is outside the grid or clearance is
 /// negative or not finite. Cost: one exact segment check per tried vertex pair (the cells within the
 /// required clearance of the segment).
+/// `keep_out` (optional, same shape as grid): a second grid whose blocked squares no shortcut may touch unless
+/// a replaced move did, e.g. a Costmap's grid() (lethal and inscribed cells), so that a shortcut of a costmap
+/// path never puts the robot's centre in inscribed space while `clearance` is measured from the real obstacles.
 Status shortcut_path(const Grid& grid, const std::vector<Cell2>& path, std::vector<Cell2>& out,
-                     double clearance = 0.0, bool unknown_is_free = false);
+                     double clearance = 0.0, bool unknown_is_free = false, const Grid* keep_out = nullptr);
 
 }  // namespace gridnav

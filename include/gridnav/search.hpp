@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/costmap.hpp"
 #include "gridnav/grid.hpp"
 #include "gridnav/path_metrics.hpp"
 #include "gridnav/status.hpp"
@@ -78,6 +79,10 @@ struct SearchParams {
   DxZeroRule dx_zero = DxZeroRule::UseDy;       ///< L(d) when D_x = 0
   double node_penalty = 0.0;                    ///< sigma, added to f* of nodes flagged in penalty_mask
   bool unknown_is_free = false;                 ///< plan through unknown cells
+  /// Costmap planning only: a move of length l costs l * (1 + cost_penalty * c / 252), c = the highest nav2 cost
+  /// of the cells its segment crosses (the target for 4/8 neighbours; unknown counts as 252); nav2 Smac 2D's
+  /// Node2D::getTraversalCost with cost_travel_multiplier = cost_penalty (nav2 default 2.0). >= 0.
+  double cost_penalty = 2.0;
   std::uint64_t max_expansions = 0;             ///< expansion budget, 0 = unlimited
   double time_limit_s = 0.0;                    ///< wall-clock budget in seconds, 0 = unlimited
 
@@ -95,7 +100,18 @@ struct PlanResult {
   double time_s = 0.0;              ///< wall-clock search time, seconds
   PathMetrics metrics;              ///< length / nodes / turns / turning angle of the path
   std::string message;              ///< readable reason when status != Success
+  double resolution_m = 1.0;        ///< metres per cell of the grid planned on (for length_m and world paths)
+  Point2 origin{};                  ///< origin of the grid planned on, metres
+  double origin_yaw_rad = 0.0;      ///< yaw of the grid planned on, radians
   bool found() const { return status == Status::Success; }
+  /// Path length in metres (metrics.length * resolution_m).
+  double length_m() const { return metrics.length * resolution_m; }
+  /// Records the geometry of `grid` (planners call it; length_m and world conversions use it).
+  void set_geometry(const Grid& grid) {
+    resolution_m = grid.resolution();
+    origin = grid.origin();
+    origin_yaw_rad = grid.origin_yaw();
+  }
 };
 
 /// A* over a Grid. Reuses its buffers across queries: per-cell state is stamped with a search
@@ -115,6 +131,12 @@ class AStarPlanner {
   PlanResult plan(const Grid& grid, Cell2 start, Cell2 goal, const std::uint8_t* penalty_mask = nullptr);
   /// As plan(), writing into `out` so its vectors' capacity is reused.
   void plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const std::uint8_t* penalty_mask = nullptr);
+  /// Plans on a costmap: lethal and inscribed cells are blocked (an endpoint there gives StartInInscribed /
+  /// GoalInInscribed, or InvalidStart / InvalidGoal on a lethal cell), unknown cells follow unknown_is_free, and
+  /// each move costs its length times (1 + cost_penalty * c / 252) (SearchParams::cost_penalty). `cost` of the
+  /// result is that weighted cost (exact move lengths); the path metrics stay geometric.
+  void plan(const Costmap& costmap, Cell2 start, Cell2 goal, PlanResult& out,
+            const std::uint8_t* penalty_mask = nullptr);
 
   /// Bytes of per-cell search state held (for memory reports).
   std::size_t state_bytes() const;
@@ -144,8 +166,11 @@ class AStarPlanner {
   };
 
  private:
-  template <class H, class W, class P>
-  void run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w, const P& pen);
+  template <class H, class W, class P, class C>
+  void run(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out, const H& h, const W& w, const P& pen,
+           const C& cost);
+  void plan_impl(const Grid& grid, const Costmap* costmap, Cell2 start, Cell2 goal, PlanResult& out,
+                 const std::uint8_t* penalty_mask);
   void prepare(const Grid& grid);
   void heap_push(const HeapEntry& e);
   void heap_sift_up(std::size_t i, const HeapEntry& e);
@@ -174,10 +199,18 @@ class AStarPlanner {
   // popped without a heap sift (e.g. successors with the parent's f and a larger g).
   std::vector<HeapEntry> stack_;
   std::vector<double> weight_table_;  // L(d) per |d| (DynamicX), reused across queries
+  // Costmap planning: per move, the grid-index offsets of the cells its segment crosses (interior), in
+  // move_cross_off_[move_cross_begin_[m] .. move_cross_begin_[m + 1]); rebuilt with the move tables.
+  std::vector<std::int32_t> move_cross_off_;
+  std::vector<std::int32_t> move_cross_begin_;
+  int cross_width_ = -1;
+  double cost_factor_[256] = {};  // 1 + cost_penalty * min(c, 252) / 252
   std::uint32_t search_ = 0;
 };
 
 /// One-shot convenience: plan with the given parameters.
 PlanResult astar(const Grid& grid, Cell2 start, Cell2 goal, const SearchParams& params = {});
+/// One-shot convenience on a costmap (AStarPlanner::plan(const Costmap&, ...)).
+PlanResult astar(const Costmap& costmap, Cell2 start, Cell2 goal, const SearchParams& params = {});
 
 }  // namespace gridnav

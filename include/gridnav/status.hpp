@@ -15,6 +15,8 @@ enum class Status : std::uint8_t {
   BudgetExceeded = 4,  ///< max_expansions or time_limit_s reached first
   InvalidArgument = 5, ///< a parameter is out of its documented range
   ParseError = 6,      ///< malformed input file / buffer
+  StartInInscribed = 7,  ///< costmap planning: the start lies in inscribed space (within the robot radius of an obstacle)
+  GoalInInscribed = 8,   ///< costmap planning: the goal lies in inscribed space (within the robot radius of an obstacle)
 };
 
 /// Short upper-case name of a status ("SUCCESS", "NO_PATH", ...).
@@ -27,6 +29,8 @@ inline const char* status_name(Status s) {
     case Status::BudgetExceeded: return "BUDGET_EXCEEDED";
     case Status::InvalidArgument: return "INVALID_ARGUMENT";
     case Status::ParseError: return "PARSE_ERROR";
+    case Status::StartInInscribed: return "START_IN_INSCRIBED";
+    case Status::GoalInInscribed: return "GOAL_IN_INSCRIBED";
   }
   return "UNKNOWN";
 }
