@@ -5,9 +5,10 @@ Dynamic Window Approach local planner and its baselines, map loaders (MovingAI, 
 OctoMap), and the drivers that reproduce both papers' experiments.
 """
 
-from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
+from ._core import (COST_FREE, COST_INSCRIBED, COST_LETHAL, COST_UNKNOWN, FREE, OCCUPIED, UNKNOWN, Costmap, Grid,
+                    PathMetrics, PlanResult, Status)
 from .maps import Scenario, load_map, load_scenarios
-from .planners import AStar, path_metrics, shortcut_path
+from .planners import AStar, path_metrics, shortcut_path, snap_goal
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
@@ -19,6 +20,11 @@ from . import registry
 __version__ = "0.1.0"
 
 __all__ = [
+    "COST_FREE",
+    "COST_INSCRIBED",
+    "COST_LETHAL",
+    "COST_UNKNOWN",
+    "Costmap",
     "FREE",
     "OCCUPIED",
     "UNKNOWN",
@@ -46,6 +52,7 @@ __all__ = [
     "load_scenarios",
     "path_metrics",
     "shortcut_path",
+    "snap_goal",
     "simulate",
     "registry",
 ]

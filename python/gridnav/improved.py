@@ -128,6 +128,11 @@ class ImprovedAStar(GridPlanner):
         window: concave detector window, cells (paper: 7).
         shapes: shape library (None = default, a text, or a ConcaveShapes).
         max_expansions / time_limit_s: budgets, as for gridnav.AStar.
+        exempt_endpoint_pockets: no sigma inside the pocket that holds the start or the goal (the 4-connected
+            region of flagged cells around each end), so a goal in a room corner or an alcove does not make the
+            search exhaust everything cheaper than f* + sigma first. False = the paper's rule (every flagged node
+            penalised). docs/improved-astar.md, "Pockets around the start and goal".
+        cost_penalty: on a Costmap, the move-cost weight (see gridnav.AStar).
 
     `ImprovedAStar(dynamic_weight=False, concave=False)` is plain 24-neighbour A*. The concave mask is
     computed once per grid content and cached on the planner; `time_s` includes it when it was computed.
@@ -138,10 +143,12 @@ class ImprovedAStar(GridPlanner):
                  weight: float = 1.0, dx_zero: str = "use_dy", window: int = 7,
                  shapes: Union[None, str, ConcaveShapes] = None, corner_cutting: bool = False,
                  max_expansions: Optional[int] = None, time_limit_s: Optional[float] = None,
-                 unknown_is_free: bool = False):
+                 unknown_is_free: bool = False, exempt_endpoint_pockets: bool = True, cost_penalty: float = 2.0):
         given = dict(locals())
         p = _core.ImprovedParams()
         s = p.search
+        s.cost_penalty = check_real(cost_penalty, "cost_penalty")
+        p.exempt_endpoint_pockets = check_bool(exempt_endpoint_pockets, "exempt_endpoint_pockets")
         s.neighborhood = check_int(neighborhood, "neighborhood", minimum=-(2**31), maximum=2**31 - 1)
         s.beta = check_real(beta, "beta")
         s.node_penalty = check_real(concave_penalty, "concave_penalty")
@@ -167,7 +174,8 @@ class ImprovedAStar(GridPlanner):
         if self._planner.status != _core.Status.SUCCESS:  # pragma: no cover - Python checks come first
             raise ValueError("invalid ImprovedAStar parameters")
         self._desc = dict(neighborhood=s.neighborhood, beta=s.beta, concave_penalty=s.node_penalty,
-                          dynamic_weight=dyn, concave=p.concave, heuristic=heuristic.lower())
+                          dynamic_weight=dyn, concave=p.concave, heuristic=heuristic.lower(),
+                          exempt_endpoint_pockets=p.exempt_endpoint_pockets)
 
     @property
     def params(self) -> "_core.SearchParams":
@@ -184,8 +192,13 @@ class ImprovedAStar(GridPlanner):
         """Seconds the last plan() spent in the concave detector (0 when the cached mask was reused)."""
         return self._planner.last_detect_time_s
 
-    def concave_mask(self, grid: _core.Grid) -> np.ndarray:
-        """The concave mask of `grid` (bool [y, x]) as the planner uses it (all False when concave=False)."""
+    _cost_aware = True
+
+    def concave_mask(self, grid: Any) -> np.ndarray:
+        """The concave mask of `grid` (bool [y, x]) as the planner uses it (all False when concave=False); on a
+        Costmap, pockets are those of its lethal/inscribed mask. Before the start/goal pocket exemption."""
+        if isinstance(grid, _core.Costmap):
+            grid = grid.grid
         check_grid(grid)
         if not self._params.concave:
             return np.zeros(grid.shape, dtype=bool)

@@ -1,4 +1,5 @@
-"""Figures with matplotlib: maps drawn in world coordinates (metres), paths converted from cells.
+"""Figures with matplotlib: maps drawn in world coordinates (metres), paths converted from cells
+(``Grid.cells_to_world``).
 
 The grid is drawn as an image whose pixel (x, y) covers the world square of cell (x, y): the image
 spans origin + [0, width * resolution] x [0, height * resolution], rotated by `origin_yaw` about the
@@ -20,24 +21,16 @@ CELL_COLORS = ((1.0, 1.0, 1.0), (0.0, 0.0, 0.0), (0.62, 0.62, 0.62))
 
 
 def cells_to_world(grid: _core.Grid, cells: Any) -> np.ndarray:
-    """(N, 2) float array of world coordinates (m) of the centres of (N, 2) cells (x, y), or of continuous
-    cell coordinates (a float cell coordinate c maps to origin + R(yaw) (c + 0.5) * resolution)."""
+    """Deprecated alias of ``grid.cells_to_world(cells)`` (the vectorised conversion lives on the Grid)."""
     check_grid(grid)
-    c = np.asarray(cells, dtype=np.float64).reshape(-1, 2)
-    res = grid.resolution
-    ox, oy = grid.origin
-    yaw = grid.origin_yaw
-    lx = (c[:, 0] + 0.5) * res
-    ly = (c[:, 1] + 0.5) * res
-    cs, sn = np.cos(yaw), np.sin(yaw)
-    return np.column_stack((ox + cs * lx - sn * ly, oy + sn * lx + cs * ly))
+    return grid.cells_to_world(np.asarray(cells, dtype=np.float64).reshape(-1, 2))
 
 
 def world_extent(grid: _core.Grid) -> Tuple[float, float, float, float]:
     """(xmin, xmax, ymin, ymax) in metres of the grid's footprint (the rotated rectangle's bounding box)."""
     check_grid(grid)
     w, h = grid.width, grid.height
-    corners = cells_to_world(grid, [(-0.5, -0.5), (w - 0.5, -0.5), (-0.5, h - 0.5), (w - 0.5, h - 0.5)])
+    corners = grid.cells_to_world([(-0.5, -0.5), (w - 0.5, -0.5), (-0.5, h - 0.5), (w - 0.5, h - 0.5)])
     return (float(corners[:, 0].min()), float(corners[:, 0].max()), float(corners[:, 1].min()), float(corners[:, 1].max()))
 
 
@@ -77,7 +70,7 @@ def plot_grid(grid: _core.Grid, ax: Any = None, colors: Sequence[Sequence[float]
         if known.size:
             lo = known.min(axis=0)
             hi = known.max(axis=0)
-            pts = cells_to_world(grid, [(lo[1] - 0.5, lo[0] - 0.5), (hi[1] + 0.5, lo[0] - 0.5),
+            pts = grid.cells_to_world([(lo[1] - 0.5, lo[0] - 0.5), (hi[1] + 0.5, lo[0] - 0.5),
                                         (lo[1] - 0.5, hi[0] + 0.5), (hi[1] + 0.5, hi[0] + 0.5)])
             x0, x1, y0, y1 = pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max()
     ax.set_xlim(x0, x1)
@@ -88,11 +81,34 @@ def plot_grid(grid: _core.Grid, ax: Any = None, colors: Sequence[Sequence[float]
     return ax
 
 
+def plot_costmap(costmap: Any, ax: Any = None, alpha: float = 0.55, zorder: float = 1) -> Any:
+    """Overlays a Costmap's inflation costs (1..252 shaded yellow to red, inscribed 253 purple) on the axes; free,
+    lethal and unknown cells are left to plot_grid. Returns the Axes."""
+    if not isinstance(costmap, _core.Costmap):
+        raise TypeError(f"costmap must be a gridnav.Costmap, got {type(costmap).__name__}")
+    from matplotlib.transforms import Affine2D
+
+    ax = _axes(ax)
+    c = np.asarray(costmap.costs).astype(np.float64)
+    rgba = np.zeros(c.shape + (4,))
+    band = (c > 0) & (c < _core.COST_INSCRIBED)
+    t = c[band] / 252.0
+    rgba[band] = np.column_stack((np.ones_like(t), 0.85 * (1 - t), 0.2 * (1 - t), 0.25 + 0.6 * t))
+    rgba[c == _core.COST_INSCRIBED] = (0.55, 0.2, 0.7, 0.8)
+    res = costmap.resolution
+    ox, oy = costmap.origin
+    im = ax.imshow(rgba, origin="lower", extent=(ox, ox + costmap.width * res, oy, oy + costmap.height * res),
+                   interpolation="nearest", alpha=alpha, zorder=zorder)
+    if costmap.origin_yaw != 0.0:
+        im.set_transform(Affine2D().rotate_around(ox, oy, costmap.origin_yaw) + ax.transData)
+    return ax
+
+
 def plot_path(grid: _core.Grid, path: Any, ax: Any = None, color: str = "tab:red", lw: float = 1.8,
               label: Optional[str] = None, **kwargs: Any) -> Any:
     """Draws an (N, 2) path of cells (x, y) as a polyline through the cell centres in world metres."""
     ax = _axes(ax)
-    pts = cells_to_world(grid, path)
+    pts = grid.cells_to_world(np.asarray(path, dtype=np.float64).reshape(-1, 2))
     if len(pts):
         ax.plot(pts[:, 0], pts[:, 1], "-", color=color, lw=lw, label=label, zorder=3, **kwargs)
     return ax
@@ -101,8 +117,8 @@ def plot_path(grid: _core.Grid, path: Any, ax: Any = None, color: str = "tab:red
 def plot_endpoints(grid: _core.Grid, start: Any, goal: Any, ax: Any = None) -> Any:
     """Marks the start (green circle) and goal (blue star) cells."""
     ax = _axes(ax)
-    s = cells_to_world(grid, [start])[0]
-    g = cells_to_world(grid, [goal])[0]
+    s = grid.cells_to_world([start])[0]
+    g = grid.cells_to_world([goal])[0]
     ax.plot(s[0], s[1], "o", color="tab:green", ms=8, mec="k", label="start", zorder=4)
     ax.plot(g[0], g[1], "*", color="tab:blue", ms=13, mec="k", label="goal", zorder=4)
     return ax
@@ -167,7 +183,7 @@ def plot_plan(grid: _core.Grid, result: Any, ax: Any = None, start: Any = None, 
         plot_endpoints(grid, start, goal, ax)
     if title is None:
         if found:
-            title = f"length {result.length * grid.resolution:.2f} m, {result.expansions} expansions"
+            title = f"length {result.length * grid.resolution:.2f} m, {result.expansions} expansions"  # cells -> m
         else:
             title = f"{result.status.name}: {result.message}"
     ax.set_title(title, fontsize=10)

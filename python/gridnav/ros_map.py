@@ -192,48 +192,58 @@ def save_map(grid: _core.Grid, path: PathLike, image_format: str = "pgm", occupi
     return img_path
 
 
-def load_image_map(path: PathLike, resolution: float = 1.0, threshold: float = 0.5,
-                   origin: Sequence[float] = (0.0, 0.0), origin_yaw: float = 0.0, negate: bool = False) -> _core.Grid:
-    """A plain image (PNG, PGM, BMP, JPEG, ...) as a Grid: dark pixels are occupied.
+def yaml_beside(path: PathLike) -> "Path | None":
+    """The map_server YAML lying beside an image (`NAME.yaml` / `NAME.yml` for `NAME.pgm`), or None."""
+    p = Path(path)
+    for ext in (".yaml", ".yml"):
+        cand = p.with_suffix(ext)
+        if cand.is_file():
+            return cand
+    return None
 
-    shade = mean(R, G, B) / max (gray as is), p = 1 - shade (p = shade with `negate`); a cell is OCCUPIED
-    when p > threshold, else FREE; fully transparent pixels (alpha 0) are UNKNOWN. Rows are flipped so that
-    y grows upward (the image's bottom row is grid row 0), as for ROS maps.
+
+def load_image_map(path: PathLike, resolution: "float | None" = None, origin: Sequence[float] = (0.0, 0.0),
+                   origin_yaw: float = 0.0, negate: bool = False, occupied_thresh: float = 0.65,
+                   free_thresh: float = 0.196, ignore_yaml: bool = False) -> _core.Grid:
+    """A plain image (PNG, PGM, BMP, JPEG, ...) read as map_server reads the image of a trinary map.
+
+    map_server's rule and its default thresholds: shade = mean(R, G, B) / max (alpha averaged in), p = 1 - shade
+    (p = shade with `negate`); OCCUPIED when p > occupied_thresh (0.65), FREE when p < free_thresh (0.196), else
+    UNKNOWN, so map_saver's 205 gray (p = 0.19608) is unknown. Rows are flipped so y grows upward (the image's
+    bottom row is grid row 0), as for ROS maps.
 
     Args:
-        resolution: metres per pixel (> 0).
-        threshold: occupancy probability in [0, 1) above which a pixel is occupied (0.5: darker than mid-gray).
+        resolution: metres per pixel (> 0). Required: an image says nothing about its scale.
         origin: world (x, y) of the bottom-left pixel's outer corner, metres.
         origin_yaw: rotation of the image in the world, radians.
         negate: white is occupied.
+        occupied_thresh, free_thresh: map_server's thresholds (0 <= free_thresh <= occupied_thresh <= 1).
+        ignore_yaml: read the image even when a map_server YAML (`NAME.yaml`) lies beside it; otherwise that is
+            a ValueError naming the YAML (which carries the map's resolution, origin and thresholds).
     """
+    p = Path(path)
+    if not check_bool(ignore_yaml, "ignore_yaml"):
+        beside = yaml_beside(p)
+        if beside is not None:
+            raise ValueError(f"{os.fspath(p)}: this image has a map_server YAML beside it, {os.fspath(beside)!r}: "
+                             f"load that instead (it carries the resolution, origin and thresholds), or pass "
+                             f"ignore_yaml=True (CLI: --ignore-yaml) with a resolution to read the image alone")
+    if resolution is None:
+        raise ValueError(f"{os.fspath(p)}: an image without a map_server YAML needs its resolution: pass "
+                         f"resolution=<metres per pixel> (CLI: --resolution M)")
     res = check_real(resolution, "resolution", minimum=0.0, strict=True)
-    thr = check_real(threshold, "threshold", minimum=0.0, maximum=1.0)
-    if thr >= 1.0:
-        raise ValueError(f"threshold must be < 1 (nothing could be occupied), got {threshold!r}")
+    occ_t = check_real(occupied_thresh, "occupied_thresh", minimum=0.0, maximum=1.0)
+    free_t = check_real(free_thresh, "free_thresh", minimum=0.0, maximum=1.0)
+    if free_t > occ_t:
+        raise ValueError(f"free_thresh must be <= occupied_thresh, got {free_thresh!r} > {occupied_thresh!r}")
     ox, oy = check_point(origin, "origin")
     yaw = check_real(origin_yaw, "origin_yaw")
     neg = check_bool(negate, "negate")
-    px = decode_image(path)
-    max_v = 65535.0 if px.dtype == np.uint16 else 255.0
-    a = px.astype(np.float64)
-    alpha = None
-    if a.ndim == 2:
-        mean = a
-    else:
-        c = a.shape[2]
-        if c in (2, 4):
-            alpha = a[..., c - 1]
-        mean = a[..., 0] if c <= 2 else a[..., :3].mean(axis=2)
-    shade = mean / max_v
-    p = shade if neg else 1.0 - shade
-    occupied = p > thr
-    unknown = (alpha == 0) if alpha is not None else None
-    if unknown is not None:
-        occupied = occupied & ~unknown
-        unknown = unknown[::-1]
-    return _core.Grid(occupied[::-1].copy(), resolution=res, origin=(ox, oy), origin_yaw=yaw,
-                      unknown=None if unknown is None else unknown.copy())
+    px = decode_image(p)
+    grid, _occ, message = _core.ros_image_to_grid(px, res, (ox, oy, yaw), neg, occ_t, free_t, "trinary", 100)
+    if grid is None:
+        raise ValueError(f"{os.fspath(p)}: {message}")
+    return grid
 
 
 _IMAGE_EXTENSIONS = (".png", ".pgm", ".ppm", ".pbm", ".bmp", ".jpg", ".jpeg", ".gif", ".tif", ".tiff")

@@ -12,6 +12,8 @@ import numpy as np
 
 from .. import _core, registry
 from ..maps import load_map
+from ..planners import path_metrics, shortcut_path, snap_goal
+from ..ros_map import _IMAGE_EXTENSIONS
 
 _OCTOMAP_EXTS = (".bt", ".ot")
 
@@ -37,7 +39,8 @@ def _load(args) -> _core.Grid:
     if not path.exists():
         raise FileNotFoundError(f"map file not found: {args.map!r}")
     kwargs: Dict[str, Any] = {}
-    is_octo = path.suffix.lower() in _OCTOMAP_EXTS
+    ext = path.suffix.lower()
+    is_octo = ext in _OCTOMAP_EXTS
     if is_octo:
         if args.z_min is None or args.z_max is None:
             raise ValueError(f"{args.map}: an OctoMap needs a height band: pass --z-min and --z-max (metres)")
@@ -48,28 +51,58 @@ def _load(args) -> _core.Grid:
         if args.z_min is not None or args.z_max is not None:
             raise ValueError("--z-min / --z-max apply to OctoMap files (.bt, .ot) only")
         if args.resolution is not None:
-            if path.suffix.lower() in (".yaml", ".yml", ".map"):
+            if ext in (".yaml", ".yml", ".map"):
                 raise ValueError("--resolution applies to images and OctoMaps only (ROS and MovingAI maps carry their own)")
             kwargs["resolution"] = args.resolution
+        if ext in _IMAGE_EXTENSIONS:
+            kwargs["ignore_yaml"] = bool(args.ignore_yaml)
+        elif args.ignore_yaml:
+            raise ValueError("--ignore-yaml applies to images only")
     try:
         return load_map(path, **kwargs)
     except RuntimeError as exc:  # e.g. a build without OctoMap
         raise ValueError(str(exc)) from None
 
 
-def _endpoint(grid: _core.Grid, xy: Tuple[float, float], world: bool, name: str) -> Tuple[int, int]:
+def _endpoint(grid: _core.Grid, xy: Tuple[float, float], world: bool, name: str) -> Tuple[Tuple[int, int], str]:
     if world:
-        cx, cy = grid.world_to_cell(float(xy[0]), float(xy[1]))
+        c = grid.world_to_cells([xy])[0]
+        cx, cy = int(c[0]), int(c[1])
         where = f"world point ({xy[0]:g}, {xy[1]:g}) m = cell ({cx}, {cy})"
     else:
         cx, cy = int(xy[0]), int(xy[1])
         where = f"cell ({cx}, {cy})"
     if not grid.in_bounds(cx, cy):
         raise ValueError(f"{name} {where} is outside the {grid.width} x {grid.height} map")
+    return (cx, cy), where
+
+
+def _check_free(grid: _core.Grid, costmap: Any, cell: Tuple[int, int], where: str, name: str) -> None:
+    cx, cy = cell
     if not grid.is_free(cx, cy):
         state = "unknown" if grid.unknown[cy, cx] else "an obstacle"
         raise ValueError(f"{name} {where} is in {state}, not a free cell")
-    return cx, cy
+    if costmap is not None and costmap.cost(cx, cy) == _core.COST_INSCRIBED:
+        d = float(costmap.distance()[cy, cx])
+        status = "START_IN_INSCRIBED" if name == "start" else "GOAL_IN_INSCRIBED"
+        hint = "" if name == "start" else " (or --tolerance M to snap it to the nearest reachable free cell)"
+        raise ValueError(f"{status}: {name} {where} is in inscribed space: {d:.3f} m from the nearest obstacle cell, "
+                         f"within the robot radius {costmap.robot_radius:g} m{hint}")
+
+
+def _costmap(args, grid: _core.Grid) -> Any:
+    if args.robot_radius is None and args.inflation_radius is None:
+        if args.cost_scaling is not None:
+            raise ValueError("--cost-scaling needs --robot-radius and/or --inflation-radius")
+        return None
+    robot = 0.0 if args.robot_radius is None else args.robot_radius
+    inflation = args.inflation_radius if args.inflation_radius is not None else max(0.55, robot)
+    scaling = 10.0 if args.cost_scaling is None else args.cost_scaling
+    try:
+        return grid.costmap(robot, inflation, scaling)
+    except ValueError as exc:  # name the CLI flag
+        msg = str(exc).replace("robot_radius", "--robot-radius").replace("inflation_radius", "--inflation-radius")
+        raise ValueError(msg.replace("cost_scaling_factor", "--cost-scaling")) from None
 
 
 def _run(args) -> int:
@@ -78,13 +111,28 @@ def _run(args) -> int:
     goal_xy = _parse_xy(args.goal, "--goal", world)
     planner = registry.make_planner(args.planner)
     grid = _load(args)
-    start = _endpoint(grid, start_xy, world, "start")
-    goal = _endpoint(grid, goal_xy, world, "goal")
-    result = planner.plan(grid, start, goal)
+    costmap = _costmap(args, grid)
+    for flag in ("clearance", "tolerance"):
+        v = getattr(args, flag)
+        if v is not None and not (v >= 0.0 and np.isfinite(v)):
+            raise ValueError(f"--{flag} must be a finite number >= 0 (metres), got {v!r}")
+    start, s_where = _endpoint(grid, start_xy, world, "start")
+    goal, g_where = _endpoint(grid, goal_xy, world, "goal")
+    goal_requested = goal
+    _check_free(grid, costmap, start, s_where, "start")
+    snapped = None
+    target = costmap if costmap is not None else grid
+    if args.tolerance:
+        snapped = snap_goal(target, start, goal, args.tolerance)
+        if snapped is None:
+            raise ValueError(f"goal {g_where}: no free cell reachable from the start within --tolerance "
+                             f"{args.tolerance:g} m")
+        goal = snapped
+    else:
+        _check_free(grid, costmap, goal, g_where, "goal")
+    result = planner.plan(target, start, goal)
     path = np.asarray(result.path).reshape(-1, 2)
-    from ..plot import cells_to_world
-
-    pts = cells_to_world(grid, path) if len(path) else np.zeros((0, 2))
+    pts = result.path_world if len(path) else np.zeros((0, 2))
     res = grid.resolution
     out = {
         "map": os.fspath(args.map),
@@ -96,71 +144,101 @@ def _run(args) -> int:
         "planner": args.planner,
         "start": list(start),
         "goal": list(goal),
+        "goal_requested": list(goal_requested),
         "status": result.status.name,
         "found": bool(result.found),
-        "cost_cells": float(result.cost),
-        "length_m": float(result.length * res) if result.found else None,
+        "message": result.message,
+        "cost": float(result.cost),
+        "length_cells": float(result.length) if result.found else None,
+        "length_m": float(result.length_m) if result.found else None,
         "nodes": int(result.nodes) if result.found else 0,
         "turns": int(result.turns) if result.found else 0,
         "expansions": int(result.expansions),
         "time_s": float(result.time_s),
         "path": path.tolist(),
-        "path_world": pts.tolist(),
+        "path_world": np.asarray(pts).tolist(),
     }
+    if costmap is not None:
+        out["costmap"] = {"robot_radius_m": costmap.robot_radius, "inflation_radius_m": costmap.inflation_radius,
+                          "cost_scaling_factor": costmap.cost_scaling_factor,
+                          "cost_penalty": float(planner.params.cost_penalty) if hasattr(planner, "params") and
+                          hasattr(planner.params, "cost_penalty") else None,
+                          "cost_aware": bool(getattr(planner, "_cost_aware", False))}
+    if snapped is not None:
+        out["tolerance_m"] = float(args.tolerance)
     short = None
     if args.shortcut and result.found:
-        from ..planners import path_metrics, shortcut_path
-
-        if not (args.clearance >= 0.0 and np.isfinite(args.clearance)):
-            raise ValueError(f"--clearance must be a finite number >= 0 (metres), got {args.clearance!r}")
-        short = shortcut_path(grid, path, clearance=args.clearance / res)
+        clearance = args.clearance
+        if clearance is None:
+            clearance = costmap.robot_radius if costmap is not None else 0.0
+        short = shortcut_path(target, path, clearance_m=clearance)
         sm = path_metrics(short)
         out["shortcut"] = {
-            "clearance_m": float(args.clearance),
+            "clearance_m": float(clearance),
             "length_m": float(sm.length * res),
             "nodes": int(sm.nodes),
             "turns": int(sm.turns),
             "path": short.tolist(),
-            "path_world": cells_to_world(grid, short).tolist(),
+            "path_world": grid.cells_to_world(short).tolist(),
         }
+    elif args.clearance is not None and not args.shortcut:
+        raise ValueError("--clearance applies with --shortcut only")
     if args.plot:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from ..plot import plot_plan
-
-        fig, ax = plt.subplots(figsize=(args.fig_size, args.fig_size))
-        title = (f"{Path(args.map).name}, {args.planner}: "
-                 + (f"{out['length_m']:.2f} m, {result.expansions} expansions" if result.found else result.status.name))
-        plot_plan(grid, result, ax, start=start, goal=goal, title=title, crop=True)
-        if short is not None:
-            sw = np.asarray(out["shortcut"]["path_world"])
-            ax.plot(sw[:, 0], sw[:, 1], "-o", color="tab:orange", lw=1.5, ms=3, label="shortcut")
-            ax.legend(loc="best", fontsize=8)
-        fig.savefig(args.plot, dpi=args.dpi, bbox_inches="tight")
-        plt.close(fig)
-        out["plot"] = os.fspath(args.plot)
+        _plot(args, grid, costmap, result, start, goal, out, short)
     if args.json:
         json.dump(out, sys.stdout)
         print()
     else:
-        print(f"map {args.map}: {grid.width} x {grid.height} cells, {res:g} m/cell, origin "
-              f"({grid.origin[0]:g}, {grid.origin[1]:g}) m, yaw {grid.origin_yaw:g} rad")
-        print(f"{args.planner}: start cell {start} -> goal cell {goal}")
-        if result.found:
-            print(f"  SUCCESS: length {out['length_m']:.3f} m ({result.length:.3f} cells), {result.nodes} nodes, "
-                  f"{result.turns} turns, {result.expansions} expansions, {result.time_s * 1e3:.2f} ms")
-        else:
-            print(f"  {result.status.name}: {result.message}")
-        if short is not None:
-            sc = out["shortcut"]
-            print(f"  shortcut (clearance {sc['clearance_m']:g} m): length {sc['length_m']:.3f} m, {sc['nodes']} nodes, "
-                  f"{sc['turns']} turns")
-        if args.plot:
-            print(f"wrote {args.plot}")
+        _print(args, grid, costmap, result, start, goal, out, short)
     return 0 if result.found else 1
+
+
+def _plot(args, grid, costmap, result, start, goal, out, short) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..plot import plot_costmap, plot_plan
+
+    fig, ax = plt.subplots(figsize=(args.fig_size, args.fig_size))
+    title = (f"{Path(args.map).name}, {args.planner}: "
+             + (f"{out['length_m']:.2f} m, {result.expansions} expansions" if result.found else result.status.name))
+    if costmap is not None:
+        title += f"\nrobot radius {costmap.robot_radius:g} m, inflation {costmap.inflation_radius:g} m"
+    plot_plan(grid, result, ax, start=start, goal=goal, title=title, crop=True)
+    if costmap is not None:
+        plot_costmap(costmap, ax)
+    if short is not None:
+        sw = np.asarray(out["shortcut"]["path_world"])
+        ax.plot(sw[:, 0], sw[:, 1], "-o", color="tab:orange", lw=1.5, ms=3, label="shortcut")
+        ax.legend(loc="best", fontsize=8)
+    fig.savefig(args.plot, dpi=args.dpi, bbox_inches="tight")
+    plt.close(fig)
+    out["plot"] = os.fspath(args.plot)
+
+
+def _print(args, grid, costmap, result, start, goal, out, short) -> None:
+    res = grid.resolution
+    print(f"map {args.map}: {grid.width} x {grid.height} cells, {res:g} m/cell, origin "
+          f"({grid.origin[0]:g}, {grid.origin[1]:g}) m, yaw {grid.origin_yaw:g} rad")
+    if costmap is not None:
+        print(f"costmap: robot radius {costmap.robot_radius:g} m, inflation radius {costmap.inflation_radius:g} m, "
+              f"cost scaling {costmap.cost_scaling_factor:g}")
+    if out.get("tolerance_m") is not None and tuple(out["goal_requested"]) != tuple(goal):
+        print(f"goal cell {tuple(out['goal_requested'])} snapped to {goal} (--tolerance {out['tolerance_m']:g} m)")
+    print(f"{args.planner}: start cell {start} -> goal cell {goal}")
+    if result.found:
+        print(f"  SUCCESS: length {out['length_m']:.3f} m ({result.length:.3f} cells), {result.nodes} nodes, "
+              f"{result.turns} turns, {result.expansions} expansions, {result.time_s * 1e3:.2f} ms")
+    else:
+        print(f"  {result.status.name}: {result.message}")
+    if short is not None:
+        sc = out["shortcut"]
+        print(f"  shortcut (clearance {sc['clearance_m']:g} m): length {sc['length_m']:.3f} m, {sc['nodes']} nodes, "
+              f"{sc['turns']} turns")
+    if args.plot:
+        print(f"wrote {args.plot}")
 
 
 def register(sub) -> None:
@@ -179,12 +257,24 @@ def register(sub) -> None:
     p.add_argument("--z-max", type=float, default=None, help="OctoMap height band, upper end (m)")
     p.add_argument("--unknown", default="occupied", choices=("occupied", "free", "unknown"),
                    help="OctoMap: state of cells with no known voxel in the band (default occupied)")
-    p.add_argument("--resolution", type=float, default=None,
-                   help="cell size (m) for images (default 1) and OctoMaps (default: the tree's)")
+    p.add_argument("--resolution", type=float, default=None, metavar="M",
+                   help="cell size (m): required for an image without a map_server YAML; OctoMaps: default the tree's")
+    p.add_argument("--ignore-yaml", action="store_true",
+                   help="read an image alone although NAME.yaml lies beside it (otherwise refused: load the YAML)")
+    p.add_argument("--robot-radius", type=float, default=None, metavar="M",
+                   help="plan on a costmap (nav2 inflation): cells within M of an obstacle are inscribed (blocked)")
+    p.add_argument("--inflation-radius", type=float, default=None, metavar="M",
+                   help="costmap: radius (m) out to which costs decay (default max(0.55, robot radius), nav2's)")
+    p.add_argument("--cost-scaling", type=float, default=None, metavar="F",
+                   help="costmap: exponential decay factor (1/m, default 10, nav2's cost_scaling_factor)")
+    p.add_argument("--tolerance", type=float, default=None, metavar="M",
+                   help="snap a blocked or inscribed goal to the nearest free cell within M metres reachable from "
+                        "the start (nav2's planner tolerance)")
     p.add_argument("--shortcut", action="store_true",
                    help="also shorten the path by line-of-sight shortcuts (gridnav.shortcut_path)")
-    p.add_argument("--clearance", type=float, default=0.0, metavar="M",
-                   help="with --shortcut: distance (m) a shortcut keeps from obstacles (default 0)")
+    p.add_argument("--clearance", type=float, default=None, metavar="M",
+                   help="with --shortcut: distance (m) a shortcut keeps from obstacles where the path had it "
+                        "(default: the robot radius, or 0)")
     p.add_argument("--dpi", type=int, default=110, help="figure resolution (default 110)")
     p.add_argument("--fig-size", type=float, default=6.0, help="figure size in inches (default 6)")
     p.set_defaults(func=_run)
