@@ -87,6 +87,14 @@ void bind_costmap(py::module_& m) {
       .def_property_readonly("origin", [](const Costmap& c) { return py::make_tuple(c.grid().origin().x, c.grid().origin().y); })
       .def_property_readonly("origin_yaw", [](const Costmap& c) { return c.grid().origin_yaw(); })
       .def_property_readonly("params", &Costmap::params)
+      .def("cells_to_world",
+           [](py::object self, py::object cells) { return self.attr("grid").attr("cells_to_world")(cells); },
+           py::arg("cells"), "as Grid.cells_to_world (the costmap has its grid's geometry)")
+      .def("world_to_cells",
+           [](py::object self, py::object points) { return self.attr("grid").attr("world_to_cells")(points); },
+           py::arg("points"), "as Grid.world_to_cells")
+      .def("in_bounds", [](const Costmap& c, int x, int y) { return c.grid().in_bounds(x, y); }, py::arg("x"),
+           py::arg("y"))
       .def_property_readonly("robot_radius", [](const Costmap& c) { return c.params().robot_radius_m; }, "metres")
       .def_property_readonly("inflation_radius", [](const Costmap& c) { return c.params().inflation_radius_m; }, "metres")
       .def_property_readonly("cost_scaling_factor", [](const Costmap& c) { return c.params().cost_scaling_factor; })

@@ -215,9 +215,9 @@ def test_plan_bad_coordinate_types(start, exc, words):
 
 
 def test_plan_bad_grid():
-    with pytest.raises(TypeError, match="grid must be a gridnav.Grid, got ndarray"):
+    with pytest.raises(TypeError, match="grid must be a gridnav.Grid or gridnav.Costmap, got ndarray"):
         gridnav.AStar().plan(FREE5, (0, 0), (4, 4))
-    with pytest.raises(TypeError, match="grid must be a gridnav.Grid, got NoneType"):
+    with pytest.raises(TypeError, match="grid must be a gridnav.Grid or gridnav.Costmap, got NoneType"):
         gridnav.AStar().plan(None, (0, 0), (4, 4))
 
 

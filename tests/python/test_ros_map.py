@@ -232,26 +232,50 @@ def test_missing_key_missing_image_and_corrupt_image(tmp_path):
         gridnav.load_map(tmp_path / "nope.yaml")
 
 
-def test_image_loader_dark_is_occupied(tmp_path):
-    px = np.array([[0, 255, 100], [255, 200, 10]], dtype=np.uint8)
+def test_image_loader_uses_map_server_rule(tmp_path):
+    # map_server's trinary rule with its default thresholds: p = 1 - shade; occupied p > 0.65, free p < 0.196,
+    # else unknown (205 gray: p = 0.19608, unknown).
+    px = np.array([[0, 255, 100, 205], [254, 200, 10, 89]], dtype=np.uint8)
     Image.fromarray(px, "L").save(tmp_path / "x.png")
-    g = gridnav.load_map(tmp_path / "x.png", resolution=0.2, threshold=0.5, origin=(3.0, 4.0))
-    assert (g.width, g.height, g.resolution, g.origin) == (3, 2, 0.2, (3.0, 4.0))
-    exp = ((255.0 - px) / 255.0 > 0.5)[::-1]
-    np.testing.assert_array_equal(g.occupied, exp)
-    g = gridnav.load_map(tmp_path / "x.png", negate=True)
-    np.testing.assert_array_equal(g.occupied, (px / 255.0 > 0.5)[::-1])
-    # transparent pixels are unknown
+    g = gridnav.load_map(tmp_path / "x.png", resolution=0.2, origin=(3.0, 4.0))
+    assert (g.width, g.height, g.resolution, g.origin) == (4, 2, 0.2, (3.0, 4.0))
+    p = (255.0 - px) / 255.0
+    np.testing.assert_array_equal(g.occupied, (p > 0.65)[::-1])
+    np.testing.assert_array_equal(g.free, (p < 0.196)[::-1])
+    assert g.unknown[1, 3]  # the 205 pixel (top row of the image = grid row 1)
+    g = gridnav.load_map(tmp_path / "x.png", resolution=1.0, negate=True)
+    np.testing.assert_array_equal(g.occupied, (px / 255.0 > 0.65)[::-1])
+    # transparent pixels: alpha averaged in as map_server does ((R + G + B + A) / 4)
     rgba = np.zeros((1, 2, 4), np.uint8)
     rgba[0, 0] = (255, 255, 255, 0)
     rgba[0, 1] = (0, 0, 0, 255)
     Image.fromarray(rgba, "RGBA").save(tmp_path / "a.png")
-    g = gridnav.load_map(tmp_path / "a.png")
+    g = gridnav.load_map(tmp_path / "a.png", resolution=1.0)
+    # white, alpha 0: 191.25 / 255 -> p = 0.25, unknown; black, opaque: 63.75 / 255 -> p = 0.75, occupied
     assert g.unknown.tolist() == [[True, False]] and g.occupied.tolist() == [[False, True]]
-    with pytest.raises(ValueError, match="threshold"):
-        gridnav.load_map(tmp_path / "x.png", threshold=1.5)
+    with pytest.raises(ValueError, match="free_thresh"):
+        gridnav.load_map(tmp_path / "x.png", resolution=1.0, free_thresh=0.8)
     with pytest.raises(ValueError, match="resolution"):
         gridnav.load_map(tmp_path / "x.png", resolution=0)
+
+
+def test_image_without_yaml_needs_resolution(tmp_path):
+    Image.fromarray(np.full((4, 4), 254, np.uint8), "L").save(tmp_path / "x.png")
+    with pytest.raises(ValueError, match=r"needs its resolution.*--resolution"):
+        gridnav.load_map(tmp_path / "x.png")
+
+
+def test_image_with_its_yaml_beside_is_refused(maps_dir, tmp_path):
+    img = maps_dir / "ros/turtlebot3_world/map.pgm"
+    with pytest.raises(ValueError, match=r"map\.yaml"):
+        gridnav.load_map(img)
+    with pytest.raises(ValueError, match=r"map\.yaml"):
+        gridnav.load_map(img, resolution=0.05)  # a resolution does not make the YAML go away
+    g = gridnav.load_map(img, resolution=0.05, ignore_yaml=True)
+    ref = gridnav.load_map(maps_dir / "ros/turtlebot3_world/map.yaml")
+    # Read alone with map_server's default thresholds (the YAML's are the same): the same cells.
+    np.testing.assert_array_equal(np.asarray(g.cells), np.asarray(ref.cells))
+    assert g.origin == (0.0, 0.0) and ref.origin == (-10.0, -10.0)
 
 
 def test_grid_from_numpy_does_not_modify_input():

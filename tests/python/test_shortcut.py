@@ -42,7 +42,7 @@ def test_open_space_is_one_segment_and_wall_is_rounded():
         assert _segment_distance_to_blocked(occ, a, b) > 0.0
     # A wall-hugging path is still shortened with a clearance it does not have everywhere, and no shortcut
     # comes closer than 2 cells to the wall where the path was farther.
-    s2 = gridnav.shortcut_path(g, r.path, clearance=2.0)
+    s2 = gridnav.shortcut_path(g, r.path, clearance_m=2.0)
     assert gridnav.path_metrics(s2).length < r.length and len(s2) < len(r.path)
 
 
@@ -57,7 +57,7 @@ def test_shortcut_properties_on_random_grids(data, nbh, clearance):
     r = gridnav.AStar(neighborhood=nbh).plan(g, (0, 0), (w - 1, h - 1))
     if not r.found:
         return
-    s = gridnav.shortcut_path(g, r.path, clearance=clearance)
+    s = gridnav.shortcut_path(g, r.path, clearance_m=clearance)
     full = [tuple(p) for p in r.path.tolist()]
     sub = [tuple(p) for p in s.tolist()]
     assert sub[0] == full[0] and sub[-1] == full[-1]
@@ -93,10 +93,12 @@ def test_bad_input():
         gridnav.shortcut_path(g, [[0, 0, 0]])
     with pytest.raises(ValueError, match=r"path cell 1 \(5, 0\) is outside the 5 x 5 grid"):
         gridnav.shortcut_path(g, [[0, 0], [5, 0]])
-    with pytest.raises(ValueError, match="clearance"):
-        gridnav.shortcut_path(g, [[0, 0], [4, 4]], clearance=-0.1)
-    with pytest.raises(ValueError, match="clearance"):
-        gridnav.shortcut_path(g, [[0, 0], [4, 4]], clearance=float("nan"))
+    with pytest.raises(ValueError, match="clearance_m"):
+        gridnav.shortcut_path(g, [[0, 0], [4, 4]], clearance_m=-0.1)
+    with pytest.raises(ValueError, match="clearance_m"):
+        gridnav.shortcut_path(g, [[0, 0], [4, 4]], clearance_m=float("nan"))
+    with pytest.raises(TypeError, match=r"clearance_m=clearance \* grid.resolution"):
+        gridnav.shortcut_path(g, [[0, 0], [4, 4]], clearance=1.0)  # the old cell-unit argument
     assert gridnav.shortcut_path(g, np.zeros((0, 2), int)).shape == (0, 2)
     assert gridnav.shortcut_path(g, [[2, 3]]).tolist() == [[2, 3]]
 
@@ -115,3 +117,19 @@ def test_plan_cli_shortcut(tmp_path, capsys):
     assert out["shortcut"]["nodes"] == 3
     assert out["shortcut"]["length_m"] < out["length_m"]
     assert out["shortcut"]["path"][0] == [1, 10] and out["shortcut"]["path"][-1] == [28, 10]
+
+
+def test_clearance_is_metres_on_any_resolution():
+    # The same map at 1 m and 0.1 m per cell: clearance_m=2.0 on the first equals clearance_m=0.2 on the second.
+    occ = np.zeros((30, 40), bool)
+    occ[5:25, 20] = True
+    g1 = gridnav.Grid(occ, resolution=1.0)
+    g2 = gridnav.Grid(occ, resolution=0.1)
+    r = gridnav.AStar().plan(g1, (2, 15), (38, 15))
+    a = gridnav.shortcut_path(g1, r.path, clearance_m=2.0)
+    b = gridnav.shortcut_path(g2, r.path, clearance_m=0.2)
+    c = gridnav.shortcut_path(g2, r.path, clearance_m=2.0)
+    assert a.tolist() == b.tolist()
+    core = gridnav._core.shortcut_path  # the cell-unit core function
+    assert b.tolist() == core(g2, r.path, 2.0, False, None).tolist()
+    assert c.tolist() == core(g2, r.path, 20.0, False, None).tolist()

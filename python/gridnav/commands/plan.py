@@ -55,8 +55,8 @@ def _load(args) -> _core.Grid:
                 raise ValueError("--resolution applies to images and OctoMaps only (ROS and MovingAI maps carry their own)")
             kwargs["resolution"] = args.resolution
         if ext in _IMAGE_EXTENSIONS:
-            kwargs["ignore_yaml"] = bool(args.ignore_yaml)
-        elif args.ignore_yaml:
+            kwargs["ignore_yaml"] = bool(getattr(args, "ignore_yaml", False))
+        elif getattr(args, "ignore_yaml", False):
             raise ValueError("--ignore-yaml applies to images only")
     try:
         return load_map(path, **kwargs)
@@ -117,9 +117,9 @@ def _run(args) -> int:
         if v is not None and not (v >= 0.0 and np.isfinite(v)):
             raise ValueError(f"--{flag} must be a finite number >= 0 (metres), got {v!r}")
     start, s_where = _endpoint(grid, start_xy, world, "start")
+    _check_free(grid, costmap, start, s_where, "start")
     goal, g_where = _endpoint(grid, goal_xy, world, "goal")
     goal_requested = goal
-    _check_free(grid, costmap, start, s_where, "start")
     snapped = None
     target = costmap if costmap is not None else grid
     if args.tolerance:
@@ -148,7 +148,7 @@ def _run(args) -> int:
         "status": result.status.name,
         "found": bool(result.found),
         "message": result.message,
-        "cost": float(result.cost),
+        "cost_cells": float(result.cost),  # on a costmap: lengths weighted by 1 + cost_penalty * c / 252
         "length_cells": float(result.length) if result.found else None,
         "length_m": float(result.length_m) if result.found else None,
         "nodes": int(result.nodes) if result.found else 0,
