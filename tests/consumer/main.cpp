@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <gridnav/costmap.hpp>
 #include <gridnav/search.hpp>
 
 int main() {
@@ -26,5 +27,19 @@ int main() {
     std::printf("consumer: cost %.9f, expected %.9f\n", r.cost, expected);
     return 1;
   }
+  // The same map as a costmap (no robot radius, 1.5 m inflation, factor 1): still a path, every cell on it
+  // below inscribed, and its weighted cost above the geometric length.
+  gridnav::InflationParams ip;
+  ip.robot_radius_m = 0.0;
+  ip.inflation_radius_m = 1.5;
+  ip.cost_scaling_factor = 1.0;
+  gridnav::Costmap costmap;
+  if (costmap.compute(grid, ip) != gridnav::Status::Success) return 1;
+  gridnav::PlanResult c;
+  planner.plan(costmap, {0, 4}, {4, 4}, c);
+  std::printf("consumer: costmap %s, cost %.6f\n", gridnav::status_name(c.status), c.cost);
+  if (!c.found() || !(c.cost > c.metrics.length)) return 1;
+  for (const gridnav::Cell2& q : c.path)
+    if (costmap.cost(q.x, q.y) >= gridnav::kCostInscribed) return 1;
   return 0;
 }
