@@ -66,6 +66,12 @@ def _improved(**kw: Any) -> Any:
     return ImprovedAStar(**kw)
 
 
+def _improved_paper(**kw: Any) -> Any:
+    from .improved import ImprovedAStar
+
+    return ImprovedAStar(**{"exempt_endpoint_pockets": False, **kw})
+
+
 def _hho(**kw: Any) -> Any:
     from .hho import HHO, TUNED_PARAMS
 
@@ -78,7 +84,11 @@ _PLANNERS: Tuple[PlannerSpec, ...] = (
                 "cell, Euclidean h", _astar24, True),
     PlannerSpec("dijkstra", "Dijkstra (8-neighbour)", "8-neighbour Dijkstra (A* with h = 0)", _dijkstra, True),
     PlannerSpec("improved-astar", "Improved A*", "the improved-A* paper: 24 neighbours, dynamic weight L(d), "
-                "concave penalty sigma", _improved, False),
+                "concave penalty sigma, except in the pockets holding the start and the goal (gridnav's fix)",
+                _improved, False),
+    PlannerSpec("improved-astar-paper", "Improved A* (paper's rule)", "the improved-A* paper as written: sigma on "
+                "every flagged node, the start's and goal's pockets included (floods when an end is in a pocket)",
+                _improved_paper, False),
     PlannerSpec("hho", "HHO", "Harris Hawks Optimization over waypoints (tuned encoding, docs/hho.md), seeded",
                 _hho, False),
 )
