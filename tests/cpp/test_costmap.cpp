@@ -5,6 +5,7 @@
 #include <random>
 
 #include "gridnav/concave.hpp"
+#include "gridnav/path_smoothing.hpp"
 #include "gridnav/costmap.hpp"
 #include "gridnav/search.hpp"
 #include "test_util.hpp"
@@ -289,4 +290,29 @@ TEST(ImprovedPockets, GoalInAPocketDoesNotFloodWithTheExemption) {
   EXPECT_EQ(rb.expansions, 14u);   // pinned
   EXPECT_EQ(ra.expansions, 443u);  // pinned: the paper's rule floods
   EXPECT_NEAR(ra.cost, rb.cost, 1e-9);  // the same path here
+}
+
+TEST(ShortcutKeepOut, ShortcutsOfACostmapPathStayOutOfInscribedSpace) {
+  // A pillar in open space: without keep-out the shortcut of the costmap path may cut the inflated corner
+  // (its clearance from the pillar's square only has to match the path's); with the costmap's blocked view as
+  // keep-out no shortcut touches an inscribed cell.
+  Grid g(40, 20, 0.05);
+  for (int y = 8; y < 12; ++y)
+    for (int x = 18; x < 22; ++x) g.set(x, y, kOccupied);
+  Costmap c;
+  ASSERT_EQ(c.compute(g, tb3()), Status::Success);
+  AStarPlanner planner;
+  PlanResult r;
+  planner.plan(c, {2, 10}, {37, 10}, r);
+  ASSERT_TRUE(r.found());
+  std::vector<Cell2> with, without;
+  ASSERT_EQ(shortcut_path(g, r.path, with, 0.0, false, &c.grid()), Status::Success);
+  ASSERT_EQ(shortcut_path(g, r.path, without, 0.0, false, nullptr), Status::Success);
+  for (std::size_t i = 1; i < with.size(); ++i) EXPECT_TRUE(segment_clear(c.grid(), with[i - 1], with[i]));
+  bool cut = false;
+  for (std::size_t i = 1; i < without.size(); ++i) cut = cut || !segment_clear(c.grid(), without[i - 1], without[i]);
+  EXPECT_TRUE(cut);  // the keep-out grid is what keeps the shortcut out
+  std::vector<Cell2> bad;
+  const Grid small(3, 3);
+  EXPECT_EQ(shortcut_path(g, r.path, bad, 0.0, false, &small), Status::InvalidArgument);
 }
