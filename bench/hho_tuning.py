@@ -1,6 +1,6 @@
 """Seeded tuning sweep of the HHO baseline's encoding/fitness options (docs/hho.md, "Tuning").
 
-Runs gridnav.HHO on TUNING maps reproduce.density_map(d, index) with index >= 1000 (the report's
+Runs gridnav.HHO on TUNING maps gridnav.experiments.density_maps.density_map(d, index) with index >= 1000 (the report's
 dwa_density experiment uses index 0..99, so the two sets are disjoint), seed = index - first, at
 10 / 30 / 50 % obstacles, and prints a markdown table: success rate per density, mean length of the
 successful runs (cells = m), median planning time.
@@ -51,7 +51,7 @@ FIRST = 1000
 
 def _run(job: Tuple[str, Dict[str, Any], float, int, int, int]) -> Tuple[str, float, bool, float, float]:
     import gridnav
-    from gridnav.reproduce import GOAL_CELL, START_CELL, density_map
+    from gridnav.experiments.density_maps import GOAL_CELL, START_CELL, density_map
 
     name, kw, d, index, hawks, iterations = job
     g, _, _ = density_map(d, index)

@@ -192,7 +192,8 @@ def test_line_initialisation_band():
 
 
 def test_tuned_options_reproducible_and_collision_free():
-    from gridnav.reproduce import GOAL_CELL, HHO_PARAMS, START_CELL, density_map
+    from gridnav.experiments.common import HHO_PARAMS
+    from gridnav.experiments.density_maps import GOAL_CELL, START_CELL, density_map
 
     g, _, _ = density_map(0.1, 1003)  # a tuning map, not one of the report's (index 0..99)
     a = gridnav.HHO(seed=5, **HHO_PARAMS).plan(g, START_CELL, GOAL_CELL)

@@ -103,7 +103,7 @@ def test_unknown_experiment(tmp_path):
 
 def test_density_map_has_path_and_density():
     import gridnav
-    from gridnav.reproduce import density_map
+    from gridnav.experiments.density_maps import density_map
 
     g, seed, draws = density_map(0.3, 0)
     g2, seed2, _ = density_map(0.3, 0)

@@ -1,1 +1,3 @@
-"""Drivers that reproduce the seed papers' experiments (called by `gridnav experiment` and the report)."""
+"""The papers' experiments, one module each (``improved_astar``, ``dwa_static``, ``dwa_dynamic``, ``dwa_density``),
+each exporting ``EXPERIMENT`` for ``gridnav reproduce``; ``common`` (entries, rows, labels), ``density_maps`` (the
+density sweep's maps) and ``scene_plot`` (figures of the static scene) are what they share."""

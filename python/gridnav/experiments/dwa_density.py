@@ -1,6 +1,7 @@
-"""The optimised-DWA issue's "Done when": seeded random 20 m x 20 m maps (1 m cells) at 10% and 30% obstacle
-density with three moving obstacles; success rate of the optimised DWA and plain DWA over the maps where a
-global path exists.
+"""The optimised-DWA paper's obstacle-density sweep (10 / 30 / 50 %), registered in ``gridnav reproduce`` as
+``dwa_density``, and the optimised-DWA issue's "Done when" run (seeded random 20 m x 20 m maps at 10 % and 30 %
+with three moving obstacles; success rate of the optimised and the plain DWA over the maps where a global path
+exists):
 
     python -m gridnav.experiments.dwa_density --maps 50
 """
@@ -9,14 +10,141 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Optional, Sequence
+import math
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
 from .. import _core
 from ..dwa import DWAConfig
 from ..planners import AStar
+from ..reproduce import Experiment, Section, Table, fmt
 from ..simulate import simulate
+from .common import HHO_PARAMS, Entry, by_entry, label, nanmean, run_entry, success_pct
+from .density_maps import DENSITIES, GOAL_CELL, START_CELL, density_map
+
+#: Rows per density: HHO alone, the two simulated methods, improved A* alone.
+ENTRIES = (Entry("planner", "hho"), Entry("method", "optimized-dwa"), Entry("method", "dwa"),
+           Entry("planner", "improved-astar"))
+PAPER = [
+    {"density_pct": 10, "algorithm": "Optimized DWA", "length_m": 24.5, "turns": 5, "success_pct": 100},
+    {"density_pct": 10, "algorithm": "Traditional HHO", "length_m": 31.2, "turns": 12, "success_pct": 100},
+    {"density_pct": 30, "algorithm": "Optimized DWA", "length_m": 27.8, "turns": 8, "success_pct": 98},
+    {"density_pct": 30, "algorithm": "Traditional HHO", "length_m": 35.6, "turns": 16, "success_pct": 95},
+    {"density_pct": 50, "algorithm": "Optimized DWA", "length_m": 32.1, "turns": 11, "success_pct": 92},
+    {"density_pct": 50, "algorithm": "Traditional HHO", "length_m": 40.3, "turns": 19, "success_pct": 85},
+]
+COLUMNS = ["density_pct", "algorithm", "maps", "length_m", "turns", "success_pct", "time_s"]
+PCTS = tuple(int(round(d * 100)) for d in DENSITIES)
+
+
+def make_items(quick: bool) -> List[Dict[str, Any]]:
+    """One item per (density, map index): 100 maps per density (quick: 12)."""
+    n = 12 if quick else 100
+    return [{"density": d, "index": i} for d in DENSITIES for i in range(n)]
+
+
+def run_item(item: Dict[str, Any]) -> Dict[str, Any]:
+    """Every entry on map ``index`` at ``density`` (run seed = the index), without the paths."""
+    g, seed, draws = density_map(item["density"], item["index"])
+    rows = [run_entry(e, g, START_CELL, GOAL_CELL, item["index"], 1.0) for e in ENTRIES]
+    for r in rows:
+        r.pop("path", None)
+    return {"density": item["density"], "index": item["index"], "map_seed": seed, "draws": draws, "rows": rows,
+            "blocked": int(g.count(1))}
+
+
+def _summary(entry: Entry, density: float, runs: List[Dict[str, Any]]) -> Dict[str, Any]:
+    ok = [x for x in runs if x["success"]]
+    return {"density_pct": int(round(density * 100)), "algorithm": label(entry), "maps": len(runs),
+            "length_m": nanmean([x["length_m"] for x in ok]), "turns": nanmean([x["turns"] for x in ok]),
+            "success_pct": success_pct(runs), "time_s": nanmean([x["time_s"] for x in runs])}
+
+
+def _trip(d: Dict[int, Dict[str, Any]], key: str) -> str:
+    """'a / b / c': one value per density."""
+    return " / ".join(fmt(d[p][key]) for p in PCTS)
+
+
+def _hho_paragraph(hho: Dict[int, Dict[str, Any]], ast: Dict[int, Dict[str, Any]], acc: Dict[float, float]) -> str:
+    """HHO's success per density against the paper's, and why its levels are low on these maps."""
+    succ = [hho[p]["success_pct"] for p in PCTS]
+    straight = math.hypot(GOAL_CELL[0] - START_CELL[0], GOAL_CELL[1] - START_CELL[1])
+    return (
+        f"HHO's success rate is {succ[0]:.0f} / {succ[1]:.0f} / {succ[2]:.0f} % at 10 / 30 / 50 % obstacles "
+        f"(paper: 100 / 95 / 85 %). The paper's trend (success falls with density) "
+        f"{'holds' if succ[0] >= succ[1] >= succ[2] else 'does not hold'}, but the levels are far lower than the "
+        f"paper's at 30 % and 50 %: on i.i.d. random maps that still connect the corners, the free space is a "
+        f"narrow, winding corridor that a {HHO_PARAMS['waypoints'] + 1}-segment polyline rarely threads (maps with a "
+        f"path are rare: {100 * acc[0.3]:.0f} % of 30 % maps and {100 * acc[0.5]:.2f} % of 50 % maps have one). "
+        f"Where HHO succeeds its paths average {_trip(hho, 'length_m')} m (paper: 31.2 / 35.6 / 40.3 m) with "
+        f"{_trip(hho, 'turns')} turns (paper: 12 / 16 / 19; ours is bounded by K). "
+        f"The {label(Entry('planner', 'improved-astar'))} always succeeds (a path exists by construction) with "
+        f"{_trip(ast, 'length_m')} m. "
+        f"Note that the paper's optimised-DWA 24.5 m at 10 % is shorter than the straight line between the static "
+        f"map's start and goal ({straight:.1f} m), so the paper's density maps cannot share those endpoints; we keep "
+        f"them.")
+
+
+def _dwa_paragraph(od: Dict[int, Dict[str, Any]], pd_: Dict[int, Dict[str, Any]],
+                   hho: Dict[int, Dict[str, Any]]) -> str:
+    """Optimised and plain DWA per density, and the paper's two claims against HHO."""
+    def diff(key: str, spec: str) -> str:
+        return " / ".join(format(od[p][key] - pd_[p][key], spec) for p in PCTS)
+
+    shorter = all(np.isfinite(od[p]["length_m"]) and np.isfinite(hho[p]["length_m"])
+                  and od[p]["length_m"] < hho[p]["length_m"] for p in PCTS)
+    higher = all(od[p]["success_pct"] >= hho[p]["success_pct"] for p in PCTS)
+    return (
+        f" Optimised DWA (improved A* global path + optimised DWA, simulated) succeeds in {_trip(od, 'success_pct')} % "
+        f"(paper: 100 / 98 / 92 %), plain DWA (classic A* + DWA) in {_trip(pd_, 'success_pct')} %; optimised DWA "
+        f"drives {_trip(od, 'length_m')} m (paper: 24.5 / 27.8 / 32.1 m) with {_trip(od, 'turns')} turning episodes "
+        f"(paper: 5 / 8 / 11), plain DWA {_trip(pd_, 'length_m')} m with {_trip(pd_, 'turns')}. The claim that "
+        f"optimised DWA succeeds at least as often as HHO {'holds' if higher else 'does not hold'} at every density; "
+        f"that its paths are shorter than HHO's {'holds' if shorter else 'does not hold (or HHO has no successful run)'} "
+        f"at every density. The paper has no plain-DWA row here; ours: optimised minus plain DWA success "
+        f"{diff('success_pct', '+.0f')} points, driven length {diff('length_m', '+.2f')} m "
+        f"(with {od[PCTS[0]]['maps']} maps per density one map is 1 point). Success of a DWA run = goal reached "
+        f"without a collision within the time limit; HHO's = a collision-free global path.")
+
+
+def _parameters(n: int, acc: Dict[float, float]) -> str:
+    return (f"{n} maps per density (20 x 20 cells of 1 m), start cell {START_CELL}, goal cell {GOAL_CELL}. Map j at "
+            f"density d is the first i.i.d. Bernoulli(d) map (start and goal cells forced free) with an 8-connected "
+            f"path among numpy `default_rng(d% * 10^9 + j * 10^6 + k)`, k = 0, 1, ...; the fraction of draws with a "
+            f"path was {100 * acc[0.1]:.1f} / {100 * acc[0.3]:.1f} / {100 * acc[0.5]:.2f} %. HHO: {HHO_PARAMS}, "
+            f"seed j on map j. Length and turns are averaged over the successful runs.")
+
+
+def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bool) -> Section:
+    """The density table (ours beside the paper's) and its paragraph."""
+    rows: List[Dict[str, Any]] = []
+    per: Dict[Entry, Dict[int, Dict[str, Any]]] = {e: {} for e in ENTRIES}
+    acc: Dict[float, float] = {}
+    for d in DENSITIES:
+        rs = [r for r in results if r["density"] == d]
+        acc[d] = len(rs) / sum(r["draws"] for r in rs)
+        for e in ENTRIES:
+            s = _summary(e, d, by_entry([row for r in rs for row in r["rows"]], e))
+            per[e][s["density_pct"]] = s
+            rows.append(s)
+    hho, ast = per[Entry("planner", "hho")], per[Entry("planner", "improved-astar")]
+    od, pd_ = per[Entry("method", "optimized-dwa")], per[Entry("method", "dwa")]
+    para = _hho_paragraph(hho, ast, acc) + _dwa_paragraph(od, pd_, hho)
+    table = Table("dwa_density", "Density sweep: average path length, turns and success rate", COLUMNS, rows,
+                  PAPER, para)
+    return Section("Optimised-DWA paper: obstacle-density sweep", [table], [],
+                   _parameters(len(items) // len(DENSITIES), acc))
+
+
+EXPERIMENT = Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", make_items,
+                        run_item, reduce)
+
+
+# ---------------------------------------------------------------------------------------------------
+# The optimised-DWA issue's done-when run
+# ---------------------------------------------------------------------------------------------------
 
 START = (1.5, 18.5, 0.0)  # cell (1, 18): the paper's start (1, 19) read as the cell below the top row's corner
 GOAL = (18.5, 1.5)        # cell (18, 1)

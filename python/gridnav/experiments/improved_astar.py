@@ -17,18 +17,17 @@ import csv
 import io
 import math
 import statistics
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .. import _core
+from .. import _core, registry
 from .._validate import check_bool, check_choice, check_int
 from ..data import maps_dir
-from ..improved import ImprovedAStar
 from ..maps import load_map
-from ..planners import AStar
+from ..reproduce import Experiment, Figure, Section, Table
+from ..runner import run_items
 
 SIZE = 35
 START = (2, 32)
@@ -56,17 +55,26 @@ PAPER_TABLE: Tuple[Dict[str, Any], ...] = (
 METRICS = ("length", "expansions", "time_ms", "search_ms", "detect_ms", "prep_ms", "turning_angle_deg", "turns")
 
 
+#: The variants of the comparison: key -> (registry planner name, its keyword arguments). Classic A* gets the
+#: paper's Euclidean h unless run() is told otherwise; the ablations switch off one of improved A*'s ingredients.
+VARIANTS: Dict[str, Tuple[str, Dict[str, Any]]] = {
+    "classic": ("astar", {}),
+    "a24": ("improved-astar", {"dynamic_weight": False, "concave": False}),
+    "improved": ("improved-astar", {}),
+    "a24_dynamic": ("improved-astar", {"concave": False}),
+    "a24_concave": ("improved-astar", {"dynamic_weight": False}),
+}
+
+
 def planners(classic_heuristic: str = "euclidean", ablations: bool = False) -> Dict[str, Any]:
-    """The three planners of the comparison (classic A* uses the paper's Euclidean h by default), and with
-    `ablations` the improved A* with only one of its two search ingredients."""
-    out: Dict[str, Any] = {
-        "classic": AStar(neighborhood=8, heuristic=classic_heuristic),
-        "a24": ImprovedAStar(dynamic_weight=False, concave=False),
-        "improved": ImprovedAStar(),
-    }
-    if ablations:
-        out["a24_dynamic"] = ImprovedAStar(concave=False)
-        out["a24_concave"] = ImprovedAStar(dynamic_weight=False)
+    """The three planners of the comparison from gridnav.registry (classic A* uses the paper's Euclidean h by
+    default), and with `ablations` the improved A* with only one of its two search ingredients."""
+    keys = ALGORITHMS if ablations else ALGORITHMS[:3]
+    out: Dict[str, Any] = {}
+    for key in keys:
+        name, kwargs = VARIANTS[key]
+        extra = {"heuristic": classic_heuristic} if key == "classic" else {}
+        out[key] = registry.make_planner(name, **kwargs, **extra)
     return out
 
 
@@ -78,7 +86,7 @@ def random_map(seed: int, density: int, size: int = SIZE, max_tries: int = 1000)
         keep[max(0, y - 1):y + 2, max(0, x - 1):x + 2] = True
     cand = np.flatnonzero(~keep.ravel())
     n = int(round(density / 100.0 * size * size))
-    probe = AStar(neighborhood=8)
+    probe = registry.make_planner("astar")
     for tries in range(1, max_tries + 1):
         occ = np.zeros(size * size, dtype=bool)
         occ[rng.choice(cand, size=n, replace=False)] = True
@@ -125,7 +133,7 @@ def design_fixed_map(density: int) -> np.ndarray:
     free_idx = np.flatnonzero((~occ & ~keep).ravel())
     rng.shuffle(free_idx)
     flat = occ.ravel()
-    probe = AStar(neighborhood=8)
+    probe = registry.make_planner("astar")
     for i in free_idx:
         if flat.sum() >= target:
             break
@@ -246,14 +254,9 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
     rows: List[Dict[str, Any]] = []
     for d in dens:
         rows += fixed_rows(d, classic_heuristic, ablations)
-    tasks = [(s, d, classic_heuristic, ablations) for d in dens for s in seeds]
-    if jobs > 1 and len(tasks) > 1:
-        with ProcessPoolExecutor(max_workers=jobs) as ex:
-            for chunk in ex.map(_random_rows, tasks, chunksize=max(1, len(tasks) // (4 * jobs))):
-                rows += chunk
-    else:
-        for t in tasks:
-            rows += _random_rows(t)
+    work = [(_random_rows, (s, d, classic_heuristic, ablations)) for d in dens for s in seeds]
+    for chunk in run_items(work, jobs, None, label="improved-astar"):
+        rows += chunk
     return assemble(rows, len(seeds), dens, classic_heuristic, ablations)
 
 
@@ -402,3 +405,109 @@ def write_outputs(result: Dict[str, Any], out_dir: Any) -> Dict[str, Path]:
     dens = result["settings"]["densities"]
     return dict(markdown=md, csv=write_csv(result, out / "improved_astar.csv"),
                 paths=plot_paths(out, dens), mask=plot_concave_mask(out, dens))
+
+
+# ---------------------------------------------------------------------------------------------------
+# The report's section (``gridnav reproduce``, experiment ``improved_astar``)
+# ---------------------------------------------------------------------------------------------------
+
+REPORT_COLUMNS = ["maps_set", "algorithm", "obstacles_pct", "maps", "path_length", "path_length_sd", "searched_nodes",
+                  "searched_nodes_sd", "time_ms", "search_ms", "detect_ms", "prep_ms", "turning_angle_deg", "turns",
+                  "opt_length_pct", "opt_nodes_pct", "opt_time_pct", "opt_search_time_pct", "opt_angle_pct"]
+
+
+def make_items(quick: bool) -> List[Tuple[str, int, int]]:
+    """The two fixed maps and 100 random maps per density (quick: 10): (source, density, seed) tuples."""
+    seeds = range(10 if quick else 100)
+    return [("fixed", d, -1) for d in DENSITIES] + [("random", d, s) for d in DENSITIES for s in seeds]
+
+
+def run_item(item: Tuple[str, int, int]) -> Dict[str, Any]:
+    """Every planner (with the ablations) on one map."""
+    source, density, seed = item
+    return {"rows": fixed_rows(density) if source == "fixed" else random_rows(seed, density)}
+
+
+def _more_less(pct: float, pos: str, neg: str) -> str:
+    """'3.1 % longer' / '2.0 % shorter' from a signed percentage ('4.2x slower' beyond 100 %)."""
+    if pct >= 100.0:
+        return f"{1.0 + pct / 100.0:.1f}x {pos}"
+    return f"{abs(pct):.1f} % {pos if pct >= 0 else neg}"
+
+
+def _report_row(s: Dict[str, Any]) -> Dict[str, Any]:
+    return {"maps_set": "random maps" if s["source"] == "random" else "fixed map",
+            "algorithm": LABELS[s["algorithm"]], "obstacles_pct": s["density"], "maps": s["maps"],
+            "path_length": s["length"], "path_length_sd": s["length_sd"], "searched_nodes": s["expansions"],
+            "searched_nodes_sd": s["expansions_sd"], "time_ms": s["time_ms"], "search_ms": s["search_ms"],
+            "detect_ms": s["detect_ms"], "prep_ms": s["prep_ms"], "turning_angle_deg": s["turning_angle_deg"],
+            "turns": s["turns"], "opt_length_pct": s["opt_length"], "opt_nodes_pct": s["opt_expansions"],
+            "opt_time_pct": s["opt_time"], "opt_search_time_pct": s["opt_search_time"],
+            "opt_angle_pct": s["opt_angle"]}
+
+
+def _paper_report_row(p: Dict[str, Any]) -> Dict[str, Any]:
+    return {"maps_set": "paper's maps", "algorithm": LABELS[p["algorithm"]], "obstacles_pct": p["density"],
+            "path_length": p["length"], "searched_nodes": p["expansions"], "time_ms": p["time_s"] * 1e3,
+            "turning_angle_deg": p["turning_angle_deg"], "opt_length_pct": p.get("opt_length"),
+            "opt_nodes_pct": p.get("opt_expansions"), "opt_time_pct": p.get("opt_time"),
+            "opt_angle_pct": p.get("opt_angle")}
+
+
+def _density_paragraph(c: Dict[str, Any], result: Dict[str, Any]) -> str:
+    """The paper's claims at one density (random maps), from the criteria and the summary."""
+    imp = next(s for s in result["summary"] if s["source"] == "random" and s["density"] == c["density"]
+               and s["algorithm"] == "improved")
+    pap = next(p for p in result["paper"] if p["density"] == c["density"] and p["algorithm"] == "improved")
+    return (
+        f"At {c['density']} % on {imp['maps']} random maps, improved A* expands {100 * c['expansions_ratio']:.1f} % "
+        f"of classic A*'s nodes (a {imp['opt_expansions']:.1f} % reduction; paper: {pap['opt_expansions']:.1f} %), "
+        f"so the claim of far fewer searched nodes {'holds' if c['expansions_ok'] else 'does not hold'}; its path "
+        f"is {_more_less(100 * (c['length_ratio'] - 1), 'longer', 'shorter')} than classic A*'s (paper: "
+        f"{_more_less(-pap['opt_length'], 'longer', 'shorter')}), "
+        f"its total turning angle is {100 * c['angle_ratio']:.0f} % of classic A*'s (paper: "
+        f"{100 - pap['opt_angle']:.0f} %, claim {'holds' if c['angle_ok'] else 'does not hold'} at our 70 % bar), "
+        f"and its search alone is {_more_less(-imp['opt_search_time'], 'slower', 'faster')} but "
+        f"{_more_less(-imp['opt_time'], 'slower', 'faster')} once the "
+        f"concave detector ({imp['detect_ms']:.2f} ms per query on a fresh map) is charged to every query "
+        f"(paper: {pap['opt_time']:.1f} % faster).")
+
+
+_ABLATION_NOTE = (
+    "The paper's 24-neighbour row being longer than classic A* (44.0 vs 42.8 at 20 %) cannot happen "
+    "with Euclidean move costs: a 24-neighbour optimum is never longer than an 8-neighbour one. "
+    "The ablation rows show where the gain comes from: L(d) alone gives almost all the node "
+    "reduction on random maps; the concave penalty matters only on the fixed maps with built traps.")
+
+
+def _report_parameters(st: Dict[str, Any], n_seeds: int) -> str:
+    return (f"{st['size']} x {st['size']} grids, start {st['start']}, goal {st['goal']} (cells), fixed maps "
+            f"`maps/seed001/astar35_{{10,20}}.map`, random maps seeds 0..{n_seeds - 1} per density "
+            f"(`gridnav.experiments.improved_astar.random_map`). Improved A*: 24 neighbours, beta = "
+            f"{st['beta']}, sigma = {st['sigma']}, 7 x 7 window, default shape library; classic A*: 8 neighbours, "
+            f"Euclidean h as in the paper. Times: search_ms = fastest of 3 queries once the planner has prepared the "
+            f"map (its legal-move masks: prep_ms, paid once per map); detect_ms = the concave detector on the map "
+            f"(improved A* only); time_ms = search + detector, the paper's per-query time. Means ± population sd.")
+
+
+def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bool) -> Section:
+    """The report section: our table beside the paper's, one paragraph per density, the two figures."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    rows = [r for res in results for r in res["rows"]]
+    n_seeds = len({i[2] for i in items if i[0] == "random"})
+    result = assemble(rows, n_seeds, DENSITIES)
+    paths_png, mask_png = plot_paths(out, DENSITIES), plot_concave_mask(out, DENSITIES)
+    para = [_density_paragraph(c, result) for c in result["criteria"]] + [_ABLATION_NOTE]
+    table = Table("improved_astar_table", "Classic A* vs 24-neighbour A* vs improved A* (35 x 35)", REPORT_COLUMNS,
+                  [_report_row(s) for s in result["summary"]], [_paper_report_row(p) for p in result["paper"]],
+                  " ".join(para))
+    figs = [Figure(paths_png.name, "Paths of the three planners over the fixed maps"),
+            Figure(mask_png.name, "Concave (trap) mask found by the 7 x 7 detector on the fixed maps")]
+    return Section("Improved-A* paper: 35 x 35 grids", [table], figs,
+                   _report_parameters(result["settings"], n_seeds))
+
+
+EXPERIMENT = Experiment("improved_astar", "Improved-A* paper: 35 x 35 grids at 10 % and 20 % obstacles", make_items,
+                        run_item, reduce)

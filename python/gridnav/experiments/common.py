@@ -1,0 +1,136 @@
+"""What the optimised-DWA experiments share: the entries they compare (registry names), the rows one run
+gives, and the table labels (one place).
+
+An *entry* of a table is a registry name and what it is: ``Entry("planner", "hho")`` is HHO alone (the global
+planner of ``gridnav.registry.planner("hho")``), ``Entry("method", "hho")`` is HHO's global path tracked by
+the plain DWA (``gridnav.registry.method("hho")``). The two are different experiments with the same name, so
+every row says which it is.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Sequence
+
+import numpy as np
+
+from .. import registry
+from ..hho import TUNED_PARAMS
+
+#: The HHO set-up of every experiment (docs/hho.md, "Tuning"): ``registry.make_planner("hho")`` and
+#: ``simulate(method="hho")`` use it; named here for the reports' parameter texts.
+HHO_PARAMS: Dict[str, Any] = dict(TUNED_PARAMS)
+
+#: Simulated time limit of every DWA run (s): a run that has not reached the goal by then fails.
+TIME_LIMIT_S = 200.0
+
+#: Plot colour per registry name (planner or method of that name share it).
+COLORS = {"hho": "tab:orange", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One row kind of a table: a registry planner run alone, or a registry navigation method simulated."""
+
+    kind: str   #: "planner" (gridnav.registry.planner) or "method" (gridnav.registry.method)
+    name: str   #: its registry name
+
+    def __post_init__(self) -> None:
+        if self.kind == "planner":
+            registry.planner(self.name)
+        elif self.kind == "method":
+            registry.method(self.name)
+        else:
+            raise ValueError(f"kind must be 'planner' or 'method', got {self.kind!r}")
+
+    @classmethod
+    def parse(cls, key: str) -> "Entry":
+        """The entry of a `registry` column value ('planner:hho')."""
+        kind, _, name = str(key).partition(":")
+        return cls(kind, name)
+
+    @property
+    def key(self) -> str:
+        """'planner:hho', 'method:optimized-dwa': what the CSVs' `registry` column holds."""
+        return f"{self.kind}:{self.name}"
+
+
+def label(entry: Entry) -> str:
+    """The table label of an entry (presentation only; the `registry` column names the entry)."""
+    if entry.kind == "planner":
+        spec = registry.planner(entry.name)
+        if entry.name == "hho":
+            return f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)"
+        return f"{spec.label} (alone)"
+    spec_m = registry.method(entry.name)
+    if entry.name == "hho":
+        return f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)"
+    return spec_m.label
+
+
+def cell_centre_m(cell: Sequence[int], resolution: float) -> tuple:
+    """World position (m) of a cell's centre (origin (0, 0)): where the experiments start and stop the robot."""
+    return ((cell[0] + 0.5) * resolution, (cell[1] + 0.5) * resolution)
+
+
+def run_entry(entry: Entry, grid, start, goal, seed: int, resolution: float, **simulate_kw: Any) -> Dict[str, Any]:
+    """One run of an entry between two cells, as a row (see :func:`plan_row` and :func:`simulate_row`)."""
+    if entry.kind == "method":
+        return simulate_row(entry, grid, start, goal, seed, resolution, **simulate_kw)
+    return plan_row(entry, grid, start, goal, seed, resolution)
+
+
+def plan_row(entry: Entry, grid, start, goal, seed: int, resolution: float) -> Dict[str, Any]:
+    """A registry planner alone: search nodes, length (m), turns, path nodes, time (s). HHO gets ``seed``."""
+    kwargs = {"seed": seed} if entry.name == "hho" else {}
+    r = registry.make_planner(entry.name, **kwargs).plan(grid, start, goal)
+    return {"method": entry.name, "entry": entry.key, "seed": seed, "success": bool(r.found),
+            "search_nodes": int(r.expansions), "length_m": r.length * resolution if r.found else float("nan"),
+            "turns": int(r.turns) if r.found else float("nan"),
+            "path_nodes": int(r.nodes) if r.found else float("nan"), "time_s": float(r.time_s),
+            "path": np.asarray(r.path, dtype=float).tolist() if r.found else []}
+
+
+def simulate_row(entry: Entry, grid, start, goal, seed: int, resolution: float, obstacles: Any = None,
+                 new_obstacles: Any = None, config: Any = None, max_time_s: float = TIME_LIMIT_S) -> Dict[str, Any]:
+    """A registry method through gridnav.simulate from the centre of cell `start` (heading to the goal) to the
+    centre of cell `goal`. search_nodes = the initial global plan's expansions; path_nodes = vertices of that
+    global path; turns = turning episodes of the driven trajectory (|w| > 0.1 rad/s); length = driven length;
+    time = wall-clock compute (global planning + every DWA step); path = every 5th pose, in cells."""
+    from ..simulate import simulate
+
+    (sx, sy), (gx, gy) = cell_centre_m(start, resolution), cell_centre_m(goal, resolution)
+    theta = math.atan2(gy - sy, gx - sx)
+    r = simulate(grid, start=(sx, sy, theta), goal=(gx, gy), method=entry.name, obstacles=obstacles,
+                 new_obstacles=new_obstacles, seed=seed, config=config, max_time_s=max_time_s,
+                 record_obstacles=False)
+    return {"method": entry.name, "entry": entry.key, "seed": seed, "success": bool(r.success),
+            "collided": bool(r.collided), "reason": r.reason, "search_nodes": int(r.global_expansions),
+            "length_m": float(r.length_m), "turns": int(r.turns), "path_nodes": len(r.global_path),
+            "time_s": float(r.compute_time_s), "replans": int(r.replans), "sim_time_s": float(r.time_s),
+            "path": (np.asarray(r.trajectory)[::5, :2] / resolution - 0.5).tolist()}
+
+
+def nanmean(xs: Sequence[Optional[float]]) -> float:
+    """Mean over the finite values (NaN when there is none)."""
+    a = np.asarray([x for x in xs if x is not None], dtype=float)
+    a = a[~np.isnan(a)]
+    return float(a.mean()) if a.size else float("nan")
+
+
+def success_pct(rows: Sequence[Dict[str, Any]]) -> float:
+    """Percentage of rows with success (NaN for no rows)."""
+    return 100.0 * sum(1 for r in rows if r["success"]) / len(rows) if rows else float("nan")
+
+
+def by_entry(rows: Sequence[Dict[str, Any]], entry: Entry) -> List[Dict[str, Any]]:
+    """The rows of one entry."""
+    return [r for r in rows if r["entry"] == entry.key]
+
+
+def claim(ours_a: float, ours_b: float, lower_is_better: bool = True) -> Optional[bool]:
+    """Whether a < b (or a > b); None when either is missing, so a paragraph can say 'n/a'."""
+    if not (np.isfinite(ours_a) and np.isfinite(ours_b)):
+        return None
+    return bool(ours_a < ours_b) if lower_is_better else bool(ours_a > ours_b)
