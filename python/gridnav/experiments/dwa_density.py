@@ -1,9 +1,10 @@
 """The optimised-DWA paper's obstacle-density sweep (10 / 30 / 50 %), registered in ``gridnav reproduce`` as
-``dwa_density``, and the optimised-DWA issue's "Done when" run (seeded random 20 m x 20 m maps at 10 % and 30 %
-with three moving obstacles; success rate of the optimised and the plain DWA over the maps where a global path
-exists):
+``dwa_density``, and the optimised-DWA issue's "Done when" run on the same maps (three moving discs, 10 % and
+30 %; success rate of the optimised and the plain DWA):
 
-    python -m gridnav.experiments.dwa_density --maps 50
+    python -m gridnav.experiments.dwa_density --maps 100 [--jobs 2]
+
+Both use ONE definition of maps, endpoints, seeds and success: :mod:`gridnav.experiments.density_maps`.
 """
 
 from __future__ import annotations
@@ -16,13 +17,12 @@ from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
-from .. import _core
+from .._validate import check_int
 from ..dwa import DWAConfig
-from ..planners import AStar
 from ..reproduce import Experiment, Section, Table, fmt
-from ..simulate import simulate
-from .common import HHO_PARAMS, Entry, by_entry, label, nanmean, run_entry, success_pct
-from .density_maps import DENSITIES, GOAL_CELL, START_CELL, density_map
+from ..runner import run_items
+from .common import HHO_PARAMS, TIME_LIMIT_S, Entry, by_entry, label, nanmean, run_entry, success_pct
+from .density_maps import DENSITIES, GOAL_CELL, RESOLUTION_M, START_CELL, density_map
 
 #: Rows per density: HHO alone, the two simulated methods, improved A* alone.
 ENTRIES = (Entry("planner", "hho"), Entry("method", "optimized-dwa"), Entry("method", "dwa"),
@@ -46,9 +46,17 @@ def make_items(quick: bool) -> List[Dict[str, Any]]:
 
 
 def run_item(item: Dict[str, Any]) -> Dict[str, Any]:
-    """Every entry on map ``index`` at ``density`` (run seed = the index), without the paths."""
-    g, seed, draws = density_map(item["density"], item["index"])
-    rows = [run_entry(e, g, START_CELL, GOAL_CELL, item["index"], 1.0) for e in ENTRIES]
+    """The entries on map ``index`` of ``family`` at ``density`` (run seed = the index), without the paths.
+
+    Optional keys: ``family`` ("iid"), ``entries`` (registry keys, default :data:`ENTRIES`), ``discs`` (random
+    moving discs per simulated run, default 0), ``config`` (DWAConfig), ``max_time_s`` (TIME_LIMIT_S).
+    """
+    g, seed, draws = density_map(item["density"], item["index"], item.get("family", "iid"))
+    entries = [Entry.parse(k) for k in item["entries"]] if "entries" in item else ENTRIES
+    sim = {"obstacles": item.get("discs") or None, "config": item.get("config"),
+           "max_time_s": item.get("max_time_s", TIME_LIMIT_S)}
+    rows = [run_entry(e, g, START_CELL, GOAL_CELL, item["index"], RESOLUTION_M, **(sim if e.kind == "method" else {}))
+            for e in entries]
     for r in rows:
         r.pop("path", None)
     return {"density": item["density"], "index": item["index"], "map_seed": seed, "draws": draws, "rows": rows,
@@ -110,11 +118,13 @@ def _dwa_paragraph(od: Dict[int, Dict[str, Any]], pd_: Dict[int, Dict[str, Any]]
 
 
 def _parameters(n: int, acc: Dict[float, float]) -> str:
-    return (f"{n} maps per density (20 x 20 cells of 1 m), start cell {START_CELL}, goal cell {GOAL_CELL}. Map j at "
-            f"density d is the first i.i.d. Bernoulli(d) map (start and goal cells forced free) with an 8-connected "
-            f"path among numpy `default_rng(d% * 10^9 + j * 10^6 + k)`, k = 0, 1, ...; the fraction of draws with a "
-            f"path was {100 * acc[0.1]:.1f} / {100 * acc[0.3]:.1f} / {100 * acc[0.5]:.2f} %. HHO: {HHO_PARAMS}, "
-            f"seed j on map j. Length and turns are averaged over the successful runs.")
+    return (f"{n} maps per density (20 x 20 cells of 1 m), start cell {START_CELL}, goal cell {GOAL_CELL} (the robot "
+            f"starts at the cell centre, heading to the goal). Map j at density d is the first i.i.d. Bernoulli(d) "
+            f"map (start and goal cells forced free) with an 8-connected path among numpy "
+            f"`default_rng(d% * 10^9 + j * 10^6 + k)`, k = 0, 1, ... (`gridnav.experiments.density_maps`, shared "
+            f"with the DWA done-when script); the fraction of draws with a path was {100 * acc[0.1]:.1f} / "
+            f"{100 * acc[0.3]:.1f} / {100 * acc[0.5]:.2f} %. No moving discs (the paper's density maps are static). "
+            f"HHO: {HHO_PARAMS}, seed j on map j. Length and turns are averaged over the successful runs.")
 
 
 def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bool) -> Section:
@@ -143,66 +153,61 @@ EXPERIMENT = Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sw
 
 
 # ---------------------------------------------------------------------------------------------------
-# The optimised-DWA issue's done-when run
+# The optimised-DWA issue's done-when run: the same maps, seeds and success, with moving discs
 # ---------------------------------------------------------------------------------------------------
 
-START = (1.5, 18.5, 0.0)  # cell (1, 18): the paper's start (1, 19) read as the cell below the top row's corner
-GOAL = (18.5, 1.5)        # cell (18, 1)
 
-
-def random_map(seed: int, density: float, size: int = 20) -> _core.Grid:
-    """size x size map of 1 m cells, each blocked with probability `density`; start and goal cells free."""
-    rng = np.random.default_rng(seed)
-    occ = rng.random((size, size)) < density
-    occ[18, 1] = occ[1, 18] = False
-    return _core.Grid(occ, resolution=1.0)
-
-
-def run(n_maps: int = 50, densities: Sequence[float] = (0.1, 0.3), n_obstacles: int = 3, seed: int = 0,
+def run(n_maps: int = 50, densities: Sequence[float] = (0.1, 0.3), n_obstacles: int = 3, first_map: int = 0,
         methods: Sequence[str] = ("optimized-dwa", "dwa"), config: Optional[DWAConfig] = None,
-        max_time_s: float = 300.0) -> dict:
-    """Returns {density: {"maps": maps with a global path, method: {"success": k, "rate": k / maps,
-    "collided": c, "reasons": {...}, "mean_length_m": ..., "mean_time_s": ...}}}."""
-    out: dict = {}
-    for dens in densities:
-        res: dict = {"maps": 0}
-        for m in methods:
-            res[m] = {"success": 0, "collided": 0, "reasons": {}, "lengths": [], "times": []}
-        for i in range(n_maps):
-            map_seed = seed * 100003 + i
-            g = random_map(map_seed, dens)
-            if not AStar().plan(g, (1, 18), (18, 1)).found:
-                continue
-            res["maps"] += 1
-            for m in methods:
-                r = simulate(g, START, GOAL, method=m, obstacles=n_obstacles, seed=map_seed, config=config,
-                             max_time_s=max_time_s, record_obstacles=False)
-                e = res[m]
-                e["success"] += int(r.success)
-                e["collided"] += int(r.collided)
-                e["reasons"][r.reason] = e["reasons"].get(r.reason, 0) + 1
-                if r.success:
-                    e["lengths"].append(r.length_m)
-                    e["times"].append(r.time_s)
-        for m in methods:
-            e = res[m]
-            e["rate"] = e["success"] / res["maps"] if res["maps"] else float("nan")
-            e["mean_length_m"] = float(np.mean(e["lengths"])) if e["lengths"] else float("nan")
-            e["mean_time_s"] = float(np.mean(e["times"])) if e["times"] else float("nan")
-            del e["lengths"], e["times"]
-        out[dens] = res
+        max_time_s: float = TIME_LIMIT_S, jobs: int = 1, family: str = "iid") -> dict:
+    """The sweep's maps ``first_map .. first_map + n_maps - 1`` at each density (density_maps.density_map: every
+    map has a global path), each method simulated with ``n_obstacles`` random moving discs (run seed = map index).
+
+    Returns {density: {"maps": n_maps, "draws": candidate maps drawn, method: {"success": k, "rate": k / maps,
+    "collided": c, "reasons": {...}, "mean_length_m": ..., "mean_time_s": ...}}} (means over successful runs).
+    """
+    n_maps = check_int(n_maps, "n_maps", minimum=1)
+    first_map = check_int(first_map, "first_map", minimum=0)
+    n_obstacles = check_int(n_obstacles, "n_obstacles", minimum=0)
+    entries = [Entry("method", m).key for m in methods]
+    items = [{"density": d, "index": first_map + i, "family": family, "entries": entries, "discs": n_obstacles,
+              "config": config, "max_time_s": max_time_s} for d in densities for i in range(n_maps)]
+    results = run_items([(run_item, it) for it in items], check_int(jobs, "jobs", minimum=1), None,
+                        label="dwa-density")
+    return {d: _done_when_summary([r for r in results if r["density"] == d], methods) for d in densities}
+
+
+def _done_when_summary(results: List[Dict[str, Any]], methods: Sequence[str]) -> Dict[str, Any]:
+    """One density of :func:`run`'s result."""
+    out: Dict[str, Any] = {"maps": len(results), "draws": sum(r["draws"] for r in results)}
+    for m in methods:
+        rs = by_entry([row for r in results for row in r["rows"]], Entry("method", m))
+        ok = [r for r in rs if r["success"]]
+        reasons: Dict[str, int] = {}
+        for r in rs:
+            reasons[r["reason"]] = reasons.get(r["reason"], 0) + 1
+        out[m] = {"success": len(ok), "collided": sum(1 for r in rs if r["collided"]), "reasons": reasons,
+                  "rate": len(ok) / len(rs) if rs else float("nan"),
+                  "mean_length_m": float(np.mean([r["length_m"] for r in ok])) if ok else float("nan"),
+                  "mean_time_s": float(np.mean([r["sim_time_s"] for r in ok])) if ok else float("nan")}
     return out
 
 
 def main(argv: Optional[Sequence[str]] = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--maps", type=int, default=50)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--obstacles", type=int, default=3)
+    ap.add_argument("--maps", type=int, default=50, help="maps per density (default 50)")
+    ap.add_argument("--first-map", type=int, default=0,
+                    help="index of the first map (default 0; the report uses 0..99, the HHO tuning 1000..)")
+    ap.add_argument("--density", type=float, nargs="+", default=[0.1, 0.3], help="densities (default 0.1 0.3)")
+    ap.add_argument("--obstacles", type=int, default=3, help="random moving discs per run (default 3)")
+    ap.add_argument("--max-time", type=float, default=TIME_LIMIT_S,
+                    help=f"simulated time limit per run, s (default {TIME_LIMIT_S:.0f})")
     ap.add_argument("--k2-max", type=float, default=None, help="override DWAConfig.k2_max")
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
     a = ap.parse_args(argv)
     cfg = DWAConfig() if a.k2_max is None else DWAConfig(k2_max=a.k2_max)
-    print(json.dumps(run(a.maps, n_obstacles=a.obstacles, seed=a.seed, config=cfg), indent=1))
+    print(json.dumps(run(a.maps, a.density, n_obstacles=a.obstacles, first_map=a.first_map, config=cfg,
+                         max_time_s=a.max_time, jobs=a.jobs), indent=1))
 
 
 if __name__ == "__main__":
