@@ -20,6 +20,7 @@ import csv
 import math
 import os
 import platform
+import shlex
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +28,9 @@ from typing import Any, Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ._validate import check_int
 from .runner import run_items
+
 
 @dataclass
 class Table:
@@ -122,40 +125,69 @@ def write_report(sections: Sequence[Section], out: Path, header: str) -> Path:
     return path
 
 
-def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
-    """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``."""
+def select(only: Optional[Sequence[str]] = None) -> List[Experiment]:
+    """The registered experiments named in ``only`` (all when None/empty), in report order; ValueError naming
+    the unknown names and the known ones otherwise."""
+    exps = registry()
+    if not only:
+        return exps
+    if isinstance(only, str):
+        raise TypeError(f"only must be a list of experiment names, got {only!r}")
+    known = [e.name for e in exps]
+    bad = [n for n in only if n not in known]
+    if bad:
+        raise ValueError(f"unknown experiment(s) {bad}; known: {known}")
+    return [e for e in exps if e.name in only]
+
+
+def command_line(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
+                 only: Optional[Sequence[str]] = None) -> str:
+    """The ``gridnav reproduce`` command equivalent to a :func:`run` call: the options that were given, and
+    nothing that was left at its default."""
+    parts = ["gridnav", "reproduce", "--out", str(out)]
+    parts += ["--quick"] if quick else []
+    parts += ["--jobs", str(jobs)] if jobs is not None else []
+    parts += ["--only", *only] if only else []
+    return shlex.join(parts)
+
+
+def _header(command: str, workers: int, jobs_given: bool, quick: bool, n_items: int, wall_s: float,
+            names: Sequence[str]) -> str:
     from . import __version__
 
+    how = "--jobs" if jobs_given else "default: all cores"
+    pool = "in this process" if workers == 1 else "in a local process pool"
+    return (f"# gridnav reproduction report\n\n"
+            f"Written by `{command}` ({workers} worker process{'es' if workers != 1 else ''} ({how}), {pool}; "
+            f"gridnav {__version__}, Python {platform.python_version()}, {platform.machine()}, "
+            f"{os.cpu_count()} cores; {'quick' if quick else 'full'} run, {n_items} work items, "
+            f"{wall_s:.1f} s wall).\n\n"
+            "Every table shows our measurements (`ours`) beside the numbers printed in the paper (`paper`). "
+            "Times are wall-clock planning times on this machine and are not comparable with the paper's "
+            "hardware. Experiments: " + ", ".join(f"`{n}`" for n in names) + ".\n")
+
+
+def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
+        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
+    """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``.
+
+    ``jobs``: worker processes (None: all cores; 1: in this process). Everything is validated before the output
+    folder is created."""
+    jobs = None if jobs is None else check_int(jobs, "jobs", minimum=1)
+    exps = select(only)
+    workers = (os.cpu_count() or 1) if jobs is None else jobs
     out_dir = Path(out)
     out_dir.mkdir(parents=True, exist_ok=True)
-    jobs = (os.cpu_count() or 1) if jobs is None else int(jobs)
-    if jobs < 1:
-        raise ValueError(f"jobs must be >= 1, got {jobs!r}")
-    exps = registry()
-    if only:
-        known = {e.name for e in exps}
-        bad = [n for n in only if n not in known]
-        if bad:
-            raise ValueError(f"unknown experiment(s) {bad}; known: {sorted(known)}")
-        exps = [e for e in exps if e.name in only]
     t0 = time.perf_counter()
     items = [(e, e.make_items(quick)) for e in exps]
     work = [(e.run_item, it) for e, its in items for it in its]
-    results = run_items(work, jobs, progress, label="reproduce")
+    results = run_items(work, workers, progress, label="reproduce")
     sections, k = [], 0
     for e, its in items:
         sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
         k += len(its)
-    wall = time.perf_counter() - t0
-    header = (f"# gridnav reproduction report\n\n"
-              f"Written by `gridnav reproduce --out {out_dir}{' --quick' if quick else ''} --jobs {jobs}` "
-              f"(gridnav {__version__}, Python {platform.python_version()}, {platform.machine()}, "
-              f"{os.cpu_count()} cores; {'quick' if quick else 'full'} run, {len(work)} work items, "
-              f"{wall:.1f} s wall).\n\n"
-              "Every table shows our measurements (`ours`) beside the numbers printed in the paper (`paper`). "
-              "Times are wall-clock planning times on this machine and are not comparable with the paper's "
-              "hardware. Experiments: " + ", ".join(f"`{e.name}`" for e, _ in items) + ".\n")
+    header = _header(command_line(out, quick, jobs, only), workers, jobs is not None, quick, len(work),
+                     time.perf_counter() - t0, [e.name for e in exps])
     return write_report(sections, out_dir, header)
 
 

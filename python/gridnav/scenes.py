@@ -17,7 +17,9 @@ from .maps import load_movingai_map
 class DwaScene:
     """The optimised-DWA paper's 20 m x 20 m scene (``maps/dwa_static/static20.{map,json}``).
 
-    ``start_world``/``goal_world`` are metres; ``start``/``goal`` the cells that contain them.
+    ``start_world``/``goal_world`` are the paper's coordinates (m), corners of the cells ``start``/``goal``; the
+    experiments plan between those cells and start the robot at the start cell's CENTRE (1.5, 19.5) m
+    (``gridnav.experiments.scene_plot.endpoints_m``), which is also where their figures draw start and goal.
     ``new_obstacles`` are (x, y) cells placed on the initially planned route (dynamic experiment);
     ``moving_obstacles`` is an (M, 5) array of discs (x_m, y_m, vx_mps, vy_mps, radius_m).
     """

@@ -1,8 +1,10 @@
 import csv
+import os
 import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 
@@ -62,7 +64,7 @@ def test_report_tables_numeric(quick_report):
         succ = header.index("success_pct")
         for r in ours:
             assert _num(r[succ])
-            numeric = [c for h, c in zip(header, r) if h not in ("source", "algorithm", "scenario")]
+            numeric = [c for h, c in zip(header, r) if h not in ("source", "algorithm", "registry", "scenario")]
             if float(r[succ]) > 0:
                 assert all(_num(c) for c in numeric), r
     for fig in re.findall(r"\]\(([^)]+\.png)\)", md):
@@ -75,6 +77,10 @@ def test_csvs_parse(quick_report):
     for f in files:
         rows = list(csv.DictReader(f.open()))
         assert {r["source"] for r in rows} == ({"ours"} if f.stem == "dwa_dynamic" else {"ours", "paper"})
+        if f.stem.startswith("dwa_"):
+            keys = {r["registry"] for r in rows if r["source"] == "ours"}
+            assert keys == ({"method:optimized-dwa", "method:dwa", "method:hho"} if f.stem == "dwa_dynamic" else
+                            {"planner:hho", "method:optimized-dwa", "method:dwa", "planner:improved-astar"})
         for r in rows:
             if r["source"] == "ours":
                 if "success_pct" not in r:
@@ -99,6 +105,137 @@ def test_unknown_experiment(tmp_path):
 
     with pytest.raises(ValueError, match="nope"):
         run(tmp_path, quick=True, jobs=1, only=["nope"])
+
+
+def test_unknown_experiment_creates_no_folder(tmp_path):
+    """The names are checked before the output folder is made (issue 13: `--only bogus` left an empty folder)."""
+    from gridnav.reproduce import run
+
+    with pytest.raises(ValueError, match="bogus"):
+        run(tmp_path / "py", quick=True, only=["bogus"])
+    assert not (tmp_path / "py").exists()
+    r = subprocess.run([sys.executable, "-m", "gridnav", "reproduce", "--out", str(tmp_path / "cli"), "--only",
+                        "bogus"], capture_output=True, text=True)
+    assert r.returncode == 2 and "bogus" in r.stderr and "dwa_static" in r.stderr
+    assert not (tmp_path / "cli").exists()
+
+
+def _trivial_items(quick):
+    return [1, 2, 3]
+
+
+def _trivial_run(item):
+    return {"x": item, "pid": os.getpid()}
+
+
+def _trivial_reduce(items, results, out, quick):
+    from gridnav.reproduce import Section, Table
+
+    return Section("trivial", [Table("trivial", "trivial", ["x"], [{"x": r["x"]} for r in results])])
+
+
+@pytest.fixture
+def trivial_registry(monkeypatch):
+    from gridnav import reproduce
+
+    exp = reproduce.Experiment("trivial", "a trivial experiment", _trivial_items, _trivial_run, _trivial_reduce)
+    monkeypatch.setattr(reproduce, "registry", lambda: [exp])
+
+
+def _written_by(report):
+    line = next(x for x in report.read_text().splitlines() if x.startswith("Written by"))
+    return line.split("`")[1], line
+
+
+def test_header_prints_the_options_given(tmp_path, trivial_registry):
+    """The header names the command as the user gave it (no `--jobs 2` when no --jobs was given, issue 13) and the
+    effective worker count separately."""
+    from gridnav.reproduce import run
+
+    cmd, line = _written_by(run(tmp_path / "a", quick=True, progress=False))
+    assert cmd == f"gridnav reproduce --out {tmp_path / 'a'} --quick"
+    workers = os.cpu_count() or 1
+    assert f"({workers} worker process" in line and "default: all cores" in line
+    cmd, line = _written_by(run(tmp_path / "b", jobs=1, only=["trivial"]))
+    assert cmd == f"gridnav reproduce --out {tmp_path / 'b'} --jobs 1 --only trivial"
+    assert "(1 worker process (--jobs), in this process" in line
+    assert [r["x"] for r in csv.DictReader((tmp_path / "b" / "trivial.csv").open())] == ["1", "2", "3"]
+
+
+def test_cli_header_without_jobs(tmp_path, trivial_registry):
+    from gridnav.cli import main
+
+    assert main(["reproduce", "--out", str(tmp_path), "--only", "trivial"]) == 0
+    cmd, _ = _written_by(tmp_path / "REPORT.md")
+    assert cmd == f"gridnav reproduce --out {tmp_path} --only trivial"
+
+
+def test_figures_draw_start_and_goal_where_the_robot_starts():
+    """Issue 13: the figures drew start and goal at the cell corners (1.0, 19.0) / (19.0, 1.0), but the robot starts
+    at the start cell's centre. The markers must sit on the first pose of a simulated run."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from gridnav.experiments.common import Entry, simulate_row
+    from gridnav.experiments.scene_plot import draw_endpoints_and_discs, scene_axes
+    from gridnav.scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    plt, fig, ax = scene_axes(sc)
+    draw_endpoints_and_discs(ax, sc)
+    marks = {ln.get_label(): (float(ln.get_xdata()[0]), float(ln.get_ydata()[0])) for ln in ax.get_lines()}
+    plt.close(fig)
+    row = simulate_row(Entry("method", "dwa"), sc.grid, sc.start, sc.goal, 0, sc.grid.resolution, max_time_s=0.5)
+    first_pose = np.asarray(row["path"][0]) + 0.5  # the rows' cell coordinates -> metres, as the figures draw them
+    assert marks["start"] == pytest.approx(tuple(first_pose))
+    assert marks["start"] == (1.5, 19.5) and marks["goal"] == (19.5, 1.5)
+
+
+def _density_results(od_len, hho_len, hho_ok):
+    """Synthetic run_item results of dwa_density: optimised DWA and HHO lengths per density (None = failed)."""
+    from gridnav.experiments import dwa_density as dd
+
+    results = []
+    for d, a, b, ok in zip(dd.DENSITIES, od_len, hho_len, hho_ok):
+        rows = []
+        for e in dd.ENTRIES:
+            length = {"method:optimized-dwa": a, "planner:hho": b}.get(e.key, 30.0)
+            success = ok if e.key == "planner:hho" else True
+            rows.append({"entry": e.key, "method": e.name, "success": success, "turns": 5,
+                         "length_m": length if success else float("nan"), "time_s": 0.1})
+        results.append({"density": d, "index": 0, "draws": 2, "rows": rows})
+    return [{"density": d, "index": 0} for d in dd.DENSITIES], results
+
+
+def test_density_paragraph_says_per_density_what_holds(tmp_path):
+    """Issue 13: at 10 % optimised DWA's paths were shorter than HHO's, but the paragraph said only that the claim
+    'does not hold at every density'."""
+    from gridnav.experiments import dwa_density as dd
+
+    items, results = _density_results((26.6, 30.0, 34.0), (27.0, 29.0, 0.0), (True, True, False))
+    para = dd.reduce(items, results, tmp_path, True).tables[0].paragraph
+    shorter = para.split("its paths are shorter than HHO's")[1].split(" (m, over")[0]
+    assert shorter == (" holds at 10 % (26.60 vs 27.00), does not hold at 30 % (30.00 vs 29.00), "
+                       "cannot be checked at 50 % (34.00 vs n/a)")
+    assert "succeeds at least as often as HHO holds at every density" in para
+    items, results = _density_results((26.6, 28.0, 34.0), (27.0, 29.0, 35.0), (True, True, True))
+    para = dd.reduce(items, results, tmp_path, True).tables[0].paragraph
+    assert "shorter than HHO's holds at every density (10 %: 26.60 vs 27.00; 30 %: 28.00 vs 29.00; " in para
+
+
+def test_rows_name_planner_or_method():
+    """'hho' is a planner (HHO alone) in the static and density tables and a method (HHO + plain DWA) in the
+    dynamic one: the registry column and the labels say which."""
+    from gridnav.experiments import common, dwa_density, dwa_dynamic, dwa_static
+
+    assert common.Entry("planner", "hho") in dwa_static.ENTRIES and common.Entry("planner", "hho") in dwa_density.ENTRIES
+    assert common.Entry("method", "hho") in dwa_dynamic.ENTRIES
+    alone, tracked = common.label(common.Entry("planner", "hho")), common.label(common.Entry("method", "hho"))
+    assert alone != tracked and "alone" in alone and "DWA" in tracked
+    with pytest.raises(ValueError, match="planner must be one of"):
+        common.Entry("planner", "optimized-dwa")
+    with pytest.raises(ValueError, match="kind"):
+        common.Entry("both", "hho")
 
 
 def test_density_map_has_path_and_density():

@@ -57,16 +57,13 @@ class Entry:
 
 
 def label(entry: Entry) -> str:
-    """The table label of an entry (presentation only; the `registry` column names the entry)."""
+    """The table label of an entry, from the registry's label (presentation only; the `registry` column of every
+    table names the entry exactly). A planner's label says it ran alone, HHO's gives its number of waypoints."""
+    k = f"K = {HHO_PARAMS['waypoints']} waypoints"
     if entry.kind == "planner":
-        spec = registry.planner(entry.name)
-        if entry.name == "hho":
-            return f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)"
-        return f"{spec.label} (alone)"
-    spec_m = registry.method(entry.name)
-    if entry.name == "hho":
-        return f"HHO (ours, K = {HHO_PARAMS['waypoints']} waypoints)"
-    return spec_m.label
+        return f"{registry.planner(entry.name).label} (planner alone{', ' + k if entry.name == 'hho' else ''})"
+    text = registry.method(entry.name).label
+    return f"{text} ({k})" if entry.name == "hho" else text
 
 
 def cell_centre_m(cell: Sequence[int], resolution: float) -> tuple:

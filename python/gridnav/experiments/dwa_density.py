@@ -35,7 +35,7 @@ PAPER = [
     {"density_pct": 50, "algorithm": "Optimized DWA", "length_m": 32.1, "turns": 11, "success_pct": 92},
     {"density_pct": 50, "algorithm": "Traditional HHO", "length_m": 40.3, "turns": 19, "success_pct": 85},
 ]
-COLUMNS = ["density_pct", "algorithm", "maps", "length_m", "turns", "success_pct", "time_s"]
+COLUMNS = ["density_pct", "algorithm", "registry", "maps", "length_m", "turns", "success_pct", "time_s"]
 PCTS = tuple(int(round(d * 100)) for d in DENSITIES)
 
 
@@ -65,7 +65,7 @@ def run_item(item: Dict[str, Any]) -> Dict[str, Any]:
 
 def _summary(entry: Entry, density: float, runs: List[Dict[str, Any]]) -> Dict[str, Any]:
     ok = [x for x in runs if x["success"]]
-    return {"density_pct": int(round(density * 100)), "algorithm": label(entry), "maps": len(runs),
+    return {"density_pct": int(round(density * 100)), "algorithm": label(entry), "registry": entry.key, "maps": len(runs),
             "length_m": nanmean([x["length_m"] for x in ok]), "turns": nanmean([x["turns"] for x in ok]),
             "success_pct": success_pct(runs), "time_s": nanmean([x["time_s"] for x in runs])}
 
@@ -95,26 +95,47 @@ def _hho_paragraph(hho: Dict[int, Dict[str, Any]], ast: Dict[int, Dict[str, Any]
         f"them.")
 
 
+def _per_density(a: Dict[int, Dict[str, Any]], b: Dict[int, Dict[str, Any]], key: str, holds) -> str:
+    """Whether a claim about ``key`` holds at each density, with both values: 'holds at every density (...)',
+    or 'holds at 10 % (26.6 vs 27.0), does not hold at 30 % (...), cannot be checked at 50 % (...)'."""
+    parts, verdicts = [], set()
+    for p in PCTS:
+        x, y = a[p][key], b[p][key]
+        v = "cannot be checked" if not (np.isfinite(x) and np.isfinite(y)) else \
+            ("holds" if holds(x, y) else "does not hold")
+        verdicts.add(v)
+        parts.append((p, v, f"{fmt(x)} vs {fmt(y)}"))
+    if verdicts == {"holds"}:
+        return "holds at every density (" + "; ".join(f"{p} %: {t}" for p, _, t in parts) + ")"
+    return ", ".join(f"{v} at {p} % ({t})" for p, v, t in parts)
+
+
+def _points(maps: int) -> str:
+    """What one map is worth in a success rate: '1 point', '8.3 points'."""
+    pts = 100.0 / max(1, maps)
+    return "1 point" if pts == 1 else f"{pts:.1f} points"
+
+
 def _dwa_paragraph(od: Dict[int, Dict[str, Any]], pd_: Dict[int, Dict[str, Any]],
                    hho: Dict[int, Dict[str, Any]]) -> str:
-    """Optimised and plain DWA per density, and the paper's two claims against HHO."""
+    """Optimised and plain DWA per density, and the paper's two claims against HHO, density by density."""
     def diff(key: str, spec: str) -> str:
         return " / ".join(format(od[p][key] - pd_[p][key], spec) for p in PCTS)
 
-    shorter = all(np.isfinite(od[p]["length_m"]) and np.isfinite(hho[p]["length_m"])
-                  and od[p]["length_m"] < hho[p]["length_m"] for p in PCTS)
-    higher = all(od[p]["success_pct"] >= hho[p]["success_pct"] for p in PCTS)
+    higher = _per_density(od, hho, "success_pct", lambda x, y: x >= y)
+    shorter = _per_density(od, hho, "length_m", lambda x, y: x < y)
     return (
         f" Optimised DWA (improved A* global path + optimised DWA, simulated) succeeds in {_trip(od, 'success_pct')} % "
         f"(paper: 100 / 98 / 92 %), plain DWA (classic A* + DWA) in {_trip(pd_, 'success_pct')} %; optimised DWA "
         f"drives {_trip(od, 'length_m')} m (paper: 24.5 / 27.8 / 32.1 m) with {_trip(od, 'turns')} turning episodes "
         f"(paper: 5 / 8 / 11), plain DWA {_trip(pd_, 'length_m')} m with {_trip(pd_, 'turns')}. The claim that "
-        f"optimised DWA succeeds at least as often as HHO {'holds' if higher else 'does not hold'} at every density; "
-        f"that its paths are shorter than HHO's {'holds' if shorter else 'does not hold (or HHO has no successful run)'} "
-        f"at every density. The paper has no plain-DWA row here; ours: optimised minus plain DWA success "
+        f"optimised DWA succeeds at least as often as HHO {higher} (success %, optimised DWA vs HHO alone); the claim "
+        f"that its paths are shorter than HHO's {shorter} (m, over the successful runs; it cannot be checked where "
+        f"HHO has no successful run). The paper has no plain-DWA row here; ours: optimised minus plain DWA success "
         f"{diff('success_pct', '+.0f')} points, driven length {diff('length_m', '+.2f')} m "
-        f"(with {od[PCTS[0]]['maps']} maps per density one map is 1 point). Success of a DWA run = goal reached "
-        f"without a collision within the time limit; HHO's = a collision-free global path.")
+        f"(with {od[PCTS[0]]['maps']} maps per density one map is {_points(od[PCTS[0]]['maps'])}). "
+        f"Success of a DWA run = goal reached without a collision within the time limit; HHO's = a collision-free "
+        f"global path.")
 
 
 def _parameters(n: int, acc: Dict[float, float]) -> str:

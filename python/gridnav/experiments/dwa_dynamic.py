@@ -23,7 +23,7 @@ SCENARIOS = {
     "new+moving": "new obstacles and the scene's moving discs",
     "new+random-moving": "new obstacles and 3 random moving discs (drawn from the seed)",
 }
-COLUMNS = ["scenario", "algorithm", "runs", "success_pct", "collisions", "length_m", "turns", "replans", "time_s"]
+COLUMNS = ["scenario", "algorithm", "registry", "runs", "success_pct", "collisions", "length_m", "turns", "replans", "time_s"]
 
 
 def make_items(quick: bool) -> List[Dict[str, Any]]:
@@ -59,7 +59,7 @@ def run_item(item: Dict[str, Any]) -> Dict[str, Any]:
 
 def _summary(entry: Entry, scenario: str, rs: List[Dict[str, Any]]) -> Dict[str, Any]:
     ok = [r for r in rs if r["success"]]
-    return {"scenario": scenario, "algorithm": label(entry), "runs": len(rs), "success_pct": success_pct(rs),
+    return {"scenario": scenario, "algorithm": label(entry), "registry": entry.key, "runs": len(rs), "success_pct": success_pct(rs),
             "collisions": sum(1 for r in rs if r["collided"]), "length_m": nanmean([r["length_m"] for r in ok]),
             "turns": nanmean([r["turns"] for r in ok]), "replans": nanmean([r["replans"] for r in rs]),
             "time_s": nanmean([r["time_s"] for r in rs])}

@@ -15,7 +15,7 @@ from typing import Any, Dict, List, Optional
 from ..reproduce import Experiment, Figure, Section, Table, fmt
 from ..scenes import load_dwa_static
 from .common import HHO_PARAMS, Entry, by_entry, claim, label, nanmean, run_entry, success_pct
-from .scene_plot import draw_paths, finish_scene, scene_axes
+from .scene_plot import draw_paths, endpoints_m, finish_scene, scene_axes
 
 #: Rows of the table, in order: HHO alone, the two simulated methods, improved A* alone.
 ENTRIES = (Entry("planner", "hho"), Entry("method", "optimized-dwa"), Entry("method", "dwa"),
@@ -29,7 +29,7 @@ PAPER = [
     {"algorithm": "Optimized DWA", "runs": None, "success_pct": None, "search_nodes": 39, "length_m": 28.1,
      "turns": 7, "path_nodes": 21, "time_s": 1.92},
 ]
-COLUMNS = ["algorithm", "runs", "success_pct", "search_nodes", "length_m", "turns", "path_nodes", "time_s"]
+COLUMNS = ["algorithm", "registry", "runs", "success_pct", "search_nodes", "length_m", "turns", "path_nodes", "time_s"]
 
 
 def make_items(quick: bool) -> List[Dict[str, Any]]:
@@ -48,7 +48,7 @@ def run_item(item: Dict[str, Any]) -> Dict[str, Any]:
 
 def _summary(entry: Entry, rs: List[Dict[str, Any]]) -> Dict[str, Any]:
     ok = [r for r in rs if r["success"]]
-    return {"algorithm": label(entry), "runs": len(rs), "success_pct": success_pct(rs),
+    return {"algorithm": label(entry), "registry": entry.key, "runs": len(rs), "success_pct": success_pct(rs),
             "search_nodes": nanmean([r["search_nodes"] for r in rs]),
             "length_m": nanmean([r["length_m"] for r in ok]), "turns": nanmean([r["turns"] for r in ok]),
             "path_nodes": nanmean([r["path_nodes"] for r in ok]), "time_s": nanmean([r["time_s"] for r in rs])}
@@ -94,8 +94,11 @@ def _hho_paragraph(hho: Dict[str, Any], ast: Dict[str, Any], sc) -> str:
 
 def _parameters(sc, items: List[Dict[str, Any]]) -> str:
     n_hho = sum(1 for i in items if Entry(i["kind"], i["method"]) in SEEDED)
-    return (f"Map `maps/dwa_static/static20.map` (20 x 20 cells of 1 m, origin (0, 0)), start cell "
-            f"{sc.start} (world {sc.start_world} m), goal cell {sc.goal} (world {sc.goal_world} m). "
+    start, goal = endpoints_m(sc)
+    return (f"Map `maps/dwa_static/static20.map` (20 x 20 cells of 1 m, origin (0, 0)), start cell {sc.start}, "
+            f"goal cell {sc.goal} (the paper's {sc.start_world} and {sc.goal_world} read as cells); the planners "
+            f"plan between these cells and the robot starts at the start cell's centre {start} m, heading to the "
+            f"goal cell's centre {goal} m. "
             f"HHO: {HHO_PARAMS} plus the defaults of `gridnav.HHO` (segment penalty 100, cell penalty 10, "
             f"E = 2 E0 (1 - t/T), J = 2 (1 - r5), Levy beta 1.5, scale 0.01); seeds "
             f"0..{n_hho - 1}. Improved A*: `gridnav.ImprovedAStar()` (24 "

@@ -376,6 +376,7 @@ def plot_paths(out_dir: Any, densities: Sequence[int] = DENSITIES) -> Path:
 def plot_concave_mask(out_dir: Any, densities: Sequence[int] = DENSITIES) -> Path:
     """Figure: the concave-pocket mask (detect_concave) over each fixed map."""
     import matplotlib.pyplot as plt
+
     from ..improved import detect_concave
 
     out = Path(out_dir) / "improved_astar_concave_mask.png"

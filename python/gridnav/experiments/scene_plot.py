@@ -7,7 +7,7 @@ from typing import Any, Iterable, Tuple
 
 import numpy as np
 
-from .common import COLORS
+from .common import COLORS, cell_centre_m
 
 
 def scene_axes(sc) -> Tuple[Any, Any, Any]:
@@ -32,12 +32,19 @@ def draw_paths(ax, paths: Iterable[Tuple[str, str, Any]], style: str = "-", ms: 
         ax.plot(p[:, 0], p[:, 1], style, ms=ms, lw=1.6, color=COLORS.get(name, "k"), label=text, zorder=3)
 
 
+def endpoints_m(sc) -> Tuple[Tuple[float, float], Tuple[float, float]]:
+    """Where the experiments start and stop the robot: the centres of the scene's start and goal cells (m)."""
+    return cell_centre_m(sc.start, sc.grid.resolution), cell_centre_m(sc.goal, sc.grid.resolution)
+
+
 def draw_endpoints_and_discs(ax, sc) -> None:
-    """Start, goal and the moving discs at their start positions (arrows: 4 s of motion)."""
+    """Start and goal where the robot starts and stops (cell centres), and the moving discs at their start
+    positions (arrows: 4 s of motion)."""
     import matplotlib.pyplot as plt
 
-    ax.plot(*sc.start_world, "go", ms=8, label="start")
-    ax.plot(*sc.goal_world, "r*", ms=12, label="goal")
+    start, goal = endpoints_m(sc)
+    ax.plot(*start, "go", ms=8, label="start")
+    ax.plot(*goal, "r*", ms=12, label="goal")
     for x, y, vx, vy, rad in sc.moving_obstacles:
         ax.add_patch(plt.Circle((x, y), rad, color="tab:purple", alpha=0.6, zorder=4))
         ax.arrow(x, y, 4 * vx, 4 * vy, width=0.05, color="tab:purple", zorder=4)
