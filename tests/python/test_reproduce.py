@@ -262,3 +262,27 @@ def test_progress_bar_when_enabled(capsys):
     quiet.update()
     quiet.close()
     assert capsys.readouterr().err == ""
+
+
+def test_density_map_arguments_checked():
+    from gridnav.experiments.density_maps import density_map, map_seed
+
+    with pytest.raises(ValueError, match="family"):
+        density_map(0.3, 0, family="blocks")
+    with pytest.raises(ValueError, match="density"):
+        density_map(1.5, 0)
+    with pytest.raises(ValueError, match="index"):
+        density_map(0.3, -1)
+    # the report's seeding, kept: density 30 %, map 2, draw 5
+    assert map_seed(0.3, 2, 5) == 30 * 10**9 + 2 * 10**6 + 5
+
+
+def test_done_when_runs_on_the_report_maps():
+    """The DWA done-when script and the report's density table draw the same maps (one definition)."""
+    from gridnav.experiments import dwa_density
+    from gridnav.experiments.density_maps import density_map
+
+    out = dwa_density.run(n_maps=2, densities=(0.3,), n_obstacles=0, methods=("dwa",), max_time_s=1.0)
+    assert out[0.3]["maps"] == 2
+    assert out[0.3]["draws"] == sum(density_map(0.3, j).draws for j in range(2))
+    assert out[0.3]["dwa"]["reasons"] == {"timeout": 2}  # the time limit is a parameter (1 s: no run arrives)
