@@ -52,7 +52,8 @@ def test_report_tables_numeric(quick_report):
         ours = [r for r in rows if r[0] == "ours"]
         paper = [r for r in rows if r[0] == "paper"]
         assert ours
-        if "scenario" not in header:  # the paper has no table for the dynamic scenes (only a figure)
+        # the paper has no table for the dynamic scenes (only a figure), nor for corner start/goal (issue 13)
+        if "scenario" not in header and "nodes_vs_classic_pct" not in header:
             assert paper
         if "success_pct" not in header:  # the improved-A* table: every measured cell is a number
             text = {"source", "algorithm", "maps_set"}
@@ -76,7 +77,8 @@ def test_csvs_parse(quick_report):
     assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "dwa_dynamic", "improved_astar_table"}
     for f in files:
         rows = list(csv.DictReader(f.open()))
-        assert {r["source"] for r in rows} == ({"ours"} if f.stem == "dwa_dynamic" else {"ours", "paper"})
+        ours_only = f.stem in ("dwa_dynamic", "improved_astar_corners")
+        assert {r["source"] for r in rows} == ({"ours"} if ours_only else {"ours", "paper"})
         if f.stem.startswith("dwa_"):
             keys = {r["registry"] for r in rows if r["source"] == "ours"}
             assert keys == ({"method:optimized-dwa", "method:dwa", "method:hho"} if f.stem == "dwa_dynamic" else

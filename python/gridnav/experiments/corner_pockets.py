@@ -112,7 +112,7 @@ def run(seeds: Optional[Iterable[int]] = None, densities: Sequence[int] = DENSIT
     if check_int(jobs, "jobs", minimum=1) > 1:
         from ..runner import run_items
 
-        for chunk in run_items(_item, items, jobs=jobs):
+        for chunk in run_items([(_item, it) for it in items], jobs):
             rows += chunk
     else:
         for it in items:

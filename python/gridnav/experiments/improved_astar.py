@@ -28,6 +28,7 @@ from ..data import maps_dir
 from ..maps import load_map
 from ..reproduce import Experiment, Figure, Section, Table
 from ..runner import run_items
+from . import corner_pockets
 
 SIZE = 35
 START = (2, 32)
@@ -57,12 +58,15 @@ METRICS = ("length", "expansions", "time_ms", "search_ms", "detect_ms", "prep_ms
 
 #: The variants of the comparison: key -> (registry planner name, its keyword arguments). Classic A* gets the
 #: paper's Euclidean h unless run() is told otherwise; the ablations switch off one of improved A*'s ingredients.
+#: The improved A* of this table is the paper's rule (sigma on every flagged node, "improved-astar-paper");
+#: gridnav's default exempts the pockets holding the start and goal, compared in the corner table
+#: (gridnav.experiments.corner_pockets). On these maps the two differ on 1 of the 200 random maps.
 VARIANTS: Dict[str, Tuple[str, Dict[str, Any]]] = {
     "classic": ("astar", {}),
     "a24": ("improved-astar", {"dynamic_weight": False, "concave": False}),
-    "improved": ("improved-astar", {}),
+    "improved": ("improved-astar-paper", {}),
     "a24_dynamic": ("improved-astar", {"concave": False}),
-    "a24_concave": ("improved-astar", {"dynamic_weight": False}),
+    "a24_concave": ("improved-astar-paper", {"dynamic_weight": False}),
 }
 
 
@@ -257,7 +261,9 @@ def run(quick: bool = False, seeds: Optional[Iterable[int]] = None, jobs: int = 
     work = [(_random_rows, (s, d, classic_heuristic, ablations)) for d in dens for s in seeds]
     for chunk in run_items(work, jobs, None, label="improved-astar"):
         rows += chunk
-    return assemble(rows, len(seeds), dens, classic_heuristic, ablations)
+    result = assemble(rows, len(seeds), dens, classic_heuristic, ablations)
+    result["corners"] = corner_pockets.run(seeds=seeds, densities=dens, jobs=jobs)  # issue 13's corner table
+    return result
 
 
 def fixed_rows(density: int, classic_heuristic: str = "euclidean", ablations: bool = True) -> List[Dict[str, Any]]:
@@ -402,7 +408,11 @@ def write_outputs(result: Dict[str, Any], out_dir: Any) -> Dict[str, Path]:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     md = out / "improved_astar.md"
-    md.write_text(markdown_table(result))
+    text = markdown_table(result)
+    if "corners" in result:
+        text += "\n## Start and goal in corners (issue 13)\n\n" + corner_pockets.markdown_table(result["corners"])
+        corner_pockets.write_csv(result["corners"], out / "improved_astar_corners.csv")
+    md.write_text(text)
     dens = result["settings"]["densities"]
     return dict(markdown=md, csv=write_csv(result, out / "improved_astar.csv"),
                 paths=plot_paths(out, dens), mask=plot_concave_mask(out, dens))
@@ -418,14 +428,18 @@ REPORT_COLUMNS = ["maps_set", "algorithm", "obstacles_pct", "maps", "path_length
 
 
 def make_items(quick: bool) -> List[Tuple[str, int, int]]:
-    """The two fixed maps and 100 random maps per density (quick: 10): (source, density, seed) tuples."""
+    """The two fixed maps, 100 random maps per density (quick: 10) and as many corner maps (start and goal in
+    the corners, issue 13): (source, density, seed) tuples."""
     seeds = range(10 if quick else 100)
-    return [("fixed", d, -1) for d in DENSITIES] + [("random", d, s) for d in DENSITIES for s in seeds]
+    return ([("fixed", d, -1) for d in DENSITIES] + [("random", d, s) for d in DENSITIES for s in seeds]
+            + [("corner", d, s) for d in DENSITIES for s in seeds])
 
 
 def run_item(item: Tuple[str, int, int]) -> Dict[str, Any]:
-    """Every planner (with the ablations) on one map."""
+    """Every planner (with the ablations) on one map; the corner table's four planners on a corner map."""
     source, density, seed = item
+    if source == "corner":
+        return {"corner_rows": corner_pockets.rows_for(seed, density)}
     return {"rows": fixed_rows(density) if source == "fixed" else random_rows(seed, density)}
 
 
@@ -496,7 +510,8 @@ def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bo
     import matplotlib
 
     matplotlib.use("Agg")
-    rows = [r for res in results for r in res["rows"]]
+    rows = [r for res in results for r in res.get("rows", [])]
+    corner_rows = [r for res in results for r in res.get("corner_rows", [])]
     n_seeds = len({i[2] for i in items if i[0] == "random"})
     result = assemble(rows, n_seeds, DENSITIES)
     paths_png, mask_png = plot_paths(out, DENSITIES), plot_concave_mask(out, DENSITIES)
@@ -506,8 +521,41 @@ def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bo
                   " ".join(para))
     figs = [Figure(paths_png.name, "Paths of the three planners over the fixed maps"),
             Figure(mask_png.name, "Concave (trap) mask found by the 7 x 7 detector on the fixed maps")]
-    return Section("Improved-A* paper: 35 x 35 grids", [table], figs,
+    tables = [table]
+    if corner_rows:
+        tables.append(_corner_table(corner_rows, len({i[2] for i in items if i[0] == "corner"})))
+    return Section("Improved-A* paper: 35 x 35 grids", tables, figs,
                    _report_parameters(result["settings"], n_seeds))
+
+
+CORNER_COLUMNS = ["algorithm", "obstacles_pct", "maps", "path_length", "searched_nodes", "turning_angle_deg",
+                  "nodes_vs_classic_pct", "length_vs_classic_pct", "angle_vs_classic_pct", "maps_end_in_pocket",
+                  "searched_nodes_end_in_pocket"]
+
+
+def _corner_table(rows: List[Dict[str, Any]], n_seeds: int) -> Table:
+    """Issue 13: start and goal in the corners, where the paper's rule floods (corner_pockets)."""
+    summary = corner_pockets.summarise(rows)
+    out = []
+    for s in summary:
+        pct = lambda k: None if s[k] is None else 100.0 * s[k]  # noqa: E731
+        out.append({"algorithm": corner_pockets.VARIANTS[s["algorithm"]][2], "obstacles_pct": s["density"],
+                    "maps": s["maps"], "path_length": s["length"], "searched_nodes": s["expansions"],
+                    "turning_angle_deg": s["turning_angle_deg"], "nodes_vs_classic_pct": pct("expansions_ratio"),
+                    "length_vs_classic_pct": pct("length_ratio"),
+                    "angle_vs_classic_pct": pct("turning_angle_deg_ratio"),
+                    "maps_end_in_pocket": s["end_in_pocket"], "searched_nodes_end_in_pocket": s["expansions_in_pocket"]})
+    text = corner_pockets.markdown_table(dict(rows=rows, summary=summary, settings=dict(
+        size=corner_pockets.SIZE, start=corner_pockets.START, goal=corner_pockets.GOAL, seeds=n_seeds,
+        densities=list(DENSITIES))))
+    bullets = " ".join(line.strip("- ").strip() for line in text.splitlines() if line.startswith(("- ", "  On")))
+    para = (f"Start {corner_pockets.START} and goal {corner_pockets.GOAL} in the corners, {n_seeds} random maps per "
+            "density (`gridnav.experiments.corner_pockets`). The paper adds sigma to every flagged node, so when an end "
+            "lies in a pocket the search must exhaust everything cheaper than f* + sigma first; gridnav's improved A* "
+            "(the default, `exempt_endpoint_pockets=True`) exempts the pockets holding the start and the goal. "
+            + bullets)
+    return Table("improved_astar_corners", "Start and goal in corners: the paper's rule vs the fixed improved A*",
+                 CORNER_COLUMNS, out, [], para)
 
 
 EXPERIMENT = Experiment("improved_astar", "Improved-A* paper: 35 x 35 grids at 10 % and 20 % obstacles", make_items,
