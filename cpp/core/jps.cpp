@@ -1,0 +1,801 @@
+// Jump Point Search (JpsPlanner): online block-based jumps and JPS+ jump tables, both with intercardinal
+// pruning (Harabor & Grastien 2014, "JPS (B+P)"), under the no-corner-cutting movement rule.
+//
+// Movement rule and canonical paths. A diagonal move needs both side cells free, so the canonical ordering
+// is "diagonal first": between two jump points the path takes its diagonal moves first, then its straight
+// ones (Harabor & Grastien, SoCS 2012 / ICAPS 2014 rules for the no-corner-cutting model). Pruning, at a
+// node n reached with last move d:
+//  * d straight (say east): natural successor east; for each side s (north, south), when the side cell
+//    n+s is free and the cell behind it, n-d+s, is blocked, s and the diagonal d+s are forced.
+//  * d diagonal (say north-east): natural successors north, east and north-east; nothing is forced (both
+//    side cells of the move that reached n are free by the movement rule).
+//  * the start: all eight directions.
+// A straight jump stops at the first cell with a forced neighbour (a jump point) or before the first blocked
+// cell (a dead end). A diagonal walk steps while the 2x2 block is free; at every step it runs the two straight
+// jumps of its components, and every jump point they reach becomes a successor of n directly (the diagonal
+// cell itself is never queued: intercardinal pruning, "B+P"); the walk goes on to the end of the diagonal.
+// The goal is found during the expansion whose rays reach it: a ray toward the goal that reaches it proves a
+// path of cost g(n) + octile(n, goal) = f(n), which is optimal because f(n) <= C* (consistent heuristic), so
+// the search stops there (the goal is never queued).
+//
+// Costs: every g is a + b * q with q = sqrt(2) rounded up to a multiple of 2^-k (k from the grid size, the
+// same rule and the same q as AStarPlanner), exact in double, so ties on f are exact and go to the larger g;
+// the reported cost is recomputed from the path with the exact sqrt(2).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "gridnav/jps.hpp"
+
+#if defined(__GNUC__) || defined(__clang__)
+#define GRIDNAV_JPS_NOINLINE __attribute__((noinline))
+#else
+#define GRIDNAV_JPS_NOINLINE
+#endif
+
+namespace gridnav {
+namespace {
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kPi = 3.14159265358979323846;
+
+// Directions: 0 E, 1 W, 2 S (y + 1), 3 N (y - 1), 4 SE, 5 SW, 6 NE, 7 NW; 8 = none (the start).
+constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr int kNone = 8;
+// Horizontal / vertical component of a diagonal direction.
+constexpr int kHori[8] = {0, 1, 0, 0, 0, 1, 0, 1};
+constexpr int kVert[8] = {0, 0, 2, 3, 2, 2, 3, 3};
+inline int dir_of(int dx, int dy) {
+  if (dy == 0) return dx > 0 ? 0 : 1;
+  if (dx == 0) return dy > 0 ? 2 : 3;
+  return dy > 0 ? (dx > 0 ? 4 : 5) : (dx > 0 ? 6 : 7);
+}
+
+// JPS+ table entries: > 0 the distance to the next jump point, <= 0 minus the distance to the last free cell
+// before a wall. |distance| > kMaxDirect is stored as a chain marker of the same sign: the lookup moves
+// kMaxDirect cells on and reads again (only grids wider or taller than 32766 cells need it).
+constexpr int kMaxDirect = 32766;
+constexpr std::int16_t kChainPos = 32767, kChainNeg = -32767;
+inline std::int16_t encode(int v) {
+  return v > kMaxDirect ? kChainPos : (v < -kMaxDirect ? kChainNeg : static_cast<std::int16_t>(v));
+}
+
+inline int ctz64(std::uint64_t v) {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctzll(v);
+#else
+  int i = 0;
+  while (!(v & 1u)) v >>= 1, ++i;
+  return i;
+#endif
+}
+inline int msb64(std::uint64_t v) {
+#if defined(__GNUC__) || defined(__clang__)
+  return 63 - __builtin_clzll(v);
+#else
+  int i = 63;
+  while (!(v >> 63)) v <<= 1, --i;
+  return i;
+#endif
+}
+
+// Straight jump along a line of free bits `c` toward higher bit positions, from position p (a free cell),
+// with the two side lines a and b. Returns d > 0: a jump point at p + d (a side cell free there and blocked
+// one step before), or -e <= 0: the last free cell is p + e. 64 cells per step (Harabor & Grastien 2014's
+// block-based jumps on a word instead of a byte window).
+inline int jump_up(const std::uint64_t* a, const std::uint64_t* c, const std::uint64_t* b, int p) {
+  int w = p >> 6;
+  std::uint64_t A = a[w], C = c[w], B = b[w];
+  std::uint64_t stop = ((A & ~(A << 1)) | (B & ~(B << 1)) | ~C) & ((~std::uint64_t{0} << (p & 63)) << 1);
+  while (stop == 0) {
+    const std::uint64_t ca = A >> 63, cb = B >> 63;  // the previous word's last side bits (the cells behind)
+    ++w;
+    A = a[w];
+    C = c[w];
+    B = b[w];
+    stop = (A & ~((A << 1) | ca)) | (B & ~((B << 1) | cb)) | ~C;
+  }
+  const int bit = ctz64(stop);
+  const int i = (w << 6) + bit;
+  return ((C >> bit) & 1u) ? i - p : -(i - 1 - p);
+}
+
+// The same toward lower bit positions.
+inline int jump_down(const std::uint64_t* a, const std::uint64_t* c, const std::uint64_t* b, int p) {
+  int w = p >> 6;
+  std::uint64_t A = a[w], C = c[w], B = b[w];
+  std::uint64_t stop = ((A & ~(A >> 1)) | (B & ~(B >> 1)) | ~C) & ((std::uint64_t{1} << (p & 63)) - 1u);
+  while (stop == 0) {
+    const std::uint64_t ca = A << 63, cb = B << 63;
+    --w;
+    A = a[w];
+    C = c[w];
+    B = b[w];
+    stop = (A & ~((A >> 1) | ca)) | (B & ~((B >> 1) | cb)) | ~C;
+  }
+  const int bit = msb64(stop);
+  const int i = (w << 6) + bit;
+  return ((C >> bit) & 1u) ? p - i : -(p - i - 1);
+}
+
+/// ~bits(float(g)) (g >= 0): larger g sorts first among equal f.
+inline std::uint32_t g_key(double g) {
+  const float gf = static_cast<float>(g);
+  std::uint32_t b;
+  std::memcpy(&b, &gf, sizeof b);
+  return ~b;
+}
+
+#if defined(__SIZEOF_INT128__) && defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+using HeapKey = unsigned __int128;
+inline HeapKey heap_key(const JpsPlanner::HeapEntry& e) {
+  HeapKey k;
+  std::memcpy(&k, &e, sizeof k);
+  return k;
+}
+#else
+struct HeapKey {
+  double f;
+  std::uint64_t low;
+  bool operator<(const HeapKey& o) const { return f < o.f || (f == o.f && low < o.low); }
+};
+inline HeapKey heap_key(const JpsPlanner::HeapEntry& e) {
+  return HeapKey{e.f, (static_cast<std::uint64_t>(e.gkey) << 32) | e.index};
+}
+#endif
+static_assert(sizeof(JpsPlanner::HeapEntry) == 16, "HeapEntry must stay 16 bytes (the 128-bit key)");
+
+// 4-ary min-heap on the 128-bit key, sifting a hole (the open list of AStarPlanner, without its decrease-key).
+// Lazy deletion: a better g pushes a new entry; the stale one has a larger f (same h, exact arithmetic), so it
+// comes off after the node is closed and is skipped.
+inline void heap_push(std::vector<JpsPlanner::HeapEntry>& h, const JpsPlanner::HeapEntry& e) {
+  h.push_back(e);
+  JpsPlanner::HeapEntry* d = h.data();
+  std::size_t i = h.size() - 1;
+  const HeapKey k = heap_key(e);
+  while (i > 0) {
+    const std::size_t p = (i - 1) >> 2;
+    if (!(k < heap_key(d[p]))) break;
+    d[i] = d[p];
+    i = p;
+  }
+  d[i] = e;
+}
+
+inline JpsPlanner::HeapEntry heap_pop(std::vector<JpsPlanner::HeapEntry>& h) {
+  JpsPlanner::HeapEntry* d = h.data();
+  const JpsPlanner::HeapEntry top = d[0];
+  const JpsPlanner::HeapEntry last = h.back();
+  h.pop_back();
+  const std::size_t n = h.size();
+  if (n == 0) return top;
+  // Bottom-up: move the hole to a leaf along the smallest children (a branch-free two-round tournament when
+  // all four exist), then sift `last` up from there (it came from the bottom, so it rarely climbs).
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t c0 = 4 * i + 1;
+    if (c0 >= n) break;
+    std::size_t c = c0;
+    if (c0 + 3 < n) {
+      const HeapKey k0 = heap_key(d[c0]), k1 = heap_key(d[c0 + 1]), k2 = heap_key(d[c0 + 2]), k3 = heap_key(d[c0 + 3]);
+      const std::size_t b01 = k1 < k0, b23 = k3 < k2;
+      const std::size_t a = c0 + b01, b = c0 + 2 + b23;
+      const HeapKey ka = b01 ? k1 : k0, kb = b23 ? k3 : k2;
+      const std::size_t ab = kb < ka;
+      c = a + ((b - a) & (0 - ab));
+    } else {
+      HeapKey kc = heap_key(d[c0]);
+      for (std::size_t j = c0 + 1; j < n; ++j) {
+        const HeapKey kj = heap_key(d[j]);
+        if (kj < kc) {
+          kc = kj;
+          c = j;
+        }
+      }
+    }
+    d[i] = d[c];
+    i = c;
+  }
+  const HeapKey kl = heap_key(last);
+  while (i > 0) {
+    const std::size_t p = (i - 1) >> 2;
+    if (!(kl < heap_key(d[p]))) break;
+    d[i] = d[p];
+    i = p;
+  }
+  d[i] = last;
+  return top;
+}
+
+// A chained JPS+ entry (|distance| > kMaxDirect, lines longer than 32766 cells): follow the chain. Entry (i, d)
+// is table[16 i + d] (the jump distances inside 32-byte JpsPlanner::TableCell records).
+GRIDNAV_JPS_NOINLINE int table_chain(const std::int16_t* table, std::uint32_t idx, int d, std::int32_t off) {
+  int sum = 0;
+  int v = table[static_cast<std::size_t>(idx) * 16u + static_cast<std::size_t>(d)];
+  while (v > kMaxDirect || v < -kMaxDirect) {
+    sum += kMaxDirect;
+    idx += static_cast<std::uint32_t>(static_cast<std::int64_t>(kMaxDirect) * off);
+    v = table[static_cast<std::size_t>(idx) * 16u + static_cast<std::size_t>(d)];
+  }
+  return v > 0 ? sum + v : v - sum;
+}
+
+// Headings of the eight directions, computed with atan2 as path_metrics() does (so the turning angles agree).
+const double* headings() {
+  static const double h[8] = {std::atan2(0.0, 1.0),  std::atan2(0.0, -1.0), std::atan2(1.0, 0.0),
+                              std::atan2(-1.0, 0.0), std::atan2(1.0, 1.0),  std::atan2(1.0, -1.0),
+                              std::atan2(-1.0, 1.0), std::atan2(-1.0, -1.0)};
+  return h;
+}
+
+/// n / d for 32-bit n by one multiply-high (Lemire, Kaser, Kurz 2019), as in astar.cpp.
+struct FastDiv {
+  explicit FastDiv(std::uint32_t d) : d_(d), c_(~std::uint64_t{0} / d + 1u) {}
+  std::uint32_t operator()(std::uint32_t n) const {
+#if defined(__SIZEOF_INT128__)
+    return static_cast<std::uint32_t>((static_cast<unsigned __int128>(c_) * n) >> 64);
+#else
+    return n / d_;
+#endif
+  }
+  std::uint32_t d_;
+  std::uint64_t c_;
+};
+
+void fail(PlanResult& out, Status s, const char* fmt, int a, int b, int c, int d) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  out.status = s;
+  out.message = buf;
+}
+
+// The same checks and messages as AStarPlanner's.
+bool check_endpoint(const Grid& grid, Cell2 c, bool unknown_free, PlanResult& out, Status s, const char* what) {
+  char fmt[160];
+  if (!grid.in_bounds(c.x, c.y)) {
+    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is outside the %%d x %%d grid", what);
+    fail(out, s, fmt, c.x, c.y, grid.width(), grid.height());
+    return false;
+  }
+  if (!grid.is_free(c.x, c.y, unknown_free)) {
+    const bool unk = grid.at(c.x, c.y) == kUnknown;
+    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is on %s cell%%.0d%%.0d", what, unk ? "an unknown" : "a blocked");
+    fail(out, s, fmt, c.x, c.y, 0, 0);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Validation JpsParams::validate() const {
+  if (!(std::isfinite(time_limit_s) && time_limit_s >= 0.0)) return Validation::fail("time_limit_s", "must be finite and >= 0");
+  return Validation{};
+}
+
+JpsPlanner::JpsPlanner(const JpsParams& params) {
+  if (set_params(params) != Status::Success) {
+    params_ = params;
+    params_status_ = Status::InvalidArgument;
+  }
+}
+
+Status JpsPlanner::set_params(const JpsParams& params) {
+  if (!params.validate().ok()) return Status::InvalidArgument;
+  params_ = params;
+  params_status_ = Status::Success;
+  return Status::Success;
+}
+
+std::size_t JpsPlanner::state_bytes() const {
+  return nodes_.capacity() * sizeof(NodeState) + (rows_.capacity() + cols_.capacity()) * sizeof(std::uint64_t) +
+         tcells_.capacity() * sizeof(TableCell) + scratch_.capacity() * sizeof(std::int32_t) +
+         heap_.capacity() * sizeof(HeapEntry) + jump_points_.capacity() * sizeof(Cell2);
+}
+
+void JpsPlanner::build_bits(const Grid& grid) {
+  const std::uint8_t* src = grid.data();
+  const bool unk = params_.unknown_is_free;
+  std::fill(rows_.begin(), rows_.end(), std::uint64_t{0});
+  std::fill(cols_.begin(), cols_.end(), std::uint64_t{0});
+  for (int y = 0; y < h_; ++y) {
+    const std::uint8_t* srow = src + static_cast<std::size_t>(y) * w_;
+    std::uint64_t* rrow = rows_.data() + static_cast<std::size_t>(y + 1) * rw_;
+    const int py = y + 1;
+    const std::uint64_t ybit = std::uint64_t{1} << (py & 63);
+    const int yword = py >> 6;
+    for (int x = 0; x < w_; ++x) {
+      const std::uint8_t v = srow[x];
+      if (v == kFree || (unk && v == kUnknown)) {
+        const int px = x + 1;
+        rrow[px >> 6] |= std::uint64_t{1} << (px & 63);
+        cols_[static_cast<std::size_t>(px) * cw_ + yword] |= ybit;
+      }
+    }
+  }
+}
+
+// JPS+ jump table: for every free cell and direction, the signed distance of jump_up/jump_down (straight) or of
+// the diagonal walk to its first diagonal jump point (a cell where one of the two component straight entries is
+// a jump point), computed by sweeps against the direction of travel, each entry from its neighbour's.
+void JpsPlanner::build_table() {
+  const std::size_t n = static_cast<std::size_t>(pw_) * ph_;
+  if (tcells_.size() != n) tcells_.assign(n, TableCell{NodeState{0.0, 0u, 0u}, {0, 0, 0, 0, 0, 0, 0, 0}});
+  for (TableCell& c : tcells_) std::fill(c.jump, c.jump + 8, std::int16_t{0});
+  const std::uint64_t* rows = rows_.data();
+  const int rw = rw_;
+  auto fr = [rows, rw](int px, int py) -> bool {
+    return (rows[static_cast<std::size_t>(py) * rw + (px >> 6)] >> (px & 63)) & 1u;
+  };
+  auto step = [](int r) { return r > 0 ? r + 1 : r - 1; };
+  TableCell* t = tcells_.data();
+  auto at = [t, this](int px, int py, int d) -> std::int16_t& {
+    return t[static_cast<std::size_t>(py) * pw_ + px].jump[d];
+  };
+  // 1. Straight directions. E/W: along each row; S/N: down/up the columns, a running value per column.
+  for (int py = 1; py <= h_; ++py) {
+    int r = 0;
+    for (int px = w_; px >= 1; --px) {  // east: entry from the cell to the east
+      const int nx = px + 1;
+      if (!fr(nx, py)) r = 0;
+      else if ((fr(nx, py - 1) && !fr(px, py - 1)) || (fr(nx, py + 1) && !fr(px, py + 1))) r = 1;
+      else r = step(r);
+      at(px, py, 0) = encode(r);
+    }
+    r = 0;
+    for (int px = 1; px <= w_; ++px) {  // west
+      const int nx = px - 1;
+      if (!fr(nx, py)) r = 0;
+      else if ((fr(nx, py - 1) && !fr(px, py - 1)) || (fr(nx, py + 1) && !fr(px, py + 1))) r = 1;
+      else r = step(r);
+      at(px, py, 1) = encode(r);
+    }
+  }
+  scratch_.assign(static_cast<std::size_t>(2) * pw_, 0);
+  std::int32_t* run = scratch_.data();
+  std::fill(run, run + pw_, 0);
+  for (int py = h_; py >= 1; --py) {  // south (y + 1): entry from the cell below
+    const int ny = py + 1;
+    for (int px = 1; px <= w_; ++px) {
+      int& r = run[px];
+      if (!fr(px, ny)) r = 0;
+      else if ((fr(px + 1, ny) && !fr(px + 1, py)) || (fr(px - 1, ny) && !fr(px - 1, py))) r = 1;
+      else r = step(r);
+      at(px, py, 2) = encode(r);
+    }
+  }
+  std::fill(run, run + pw_, 0);
+  for (int py = 1; py <= h_; ++py) {  // north (y - 1)
+    const int ny = py - 1;
+    for (int px = 1; px <= w_; ++px) {
+      int& r = run[px];
+      if (!fr(px, ny)) r = 0;
+      else if ((fr(px + 1, ny) && !fr(px + 1, py)) || (fr(px - 1, ny) && !fr(px - 1, py))) r = 1;
+      else r = step(r);
+      at(px, py, 3) = encode(r);
+    }
+  }
+  // 2. Diagonals, row by row away from the direction's vertical component: the entry of (px, py) comes from
+  // the previous row's running value at px + sx (two int32 rows: prev, cur).
+  for (int d = 4; d < 8; ++d) {
+    const int sx = kDx[d], sy = kDy[d], dh = kHori[d], dv = kVert[d];
+    std::int32_t* prev = run;
+    std::int32_t* cur = run + pw_;
+    std::fill(prev, prev + 2 * pw_, 0);
+    const int y0 = sy < 0 ? 1 : h_, y1 = sy < 0 ? h_ + 1 : 0;
+    for (int py = y0; py != y1; py -= sy) {
+      const int ny = py + sy;
+      for (int px = 1; px <= w_; ++px) {
+        const int nx = px + sx;
+        int r;
+        if (!(fr(nx, py) && fr(px, ny) && fr(nx, ny))) r = 0;
+        else if (at(nx, ny, dh) > 0 || at(nx, ny, dv) > 0) r = 1;
+        else r = step(prev[nx]);
+        cur[px] = r;
+        at(px, py, d) = encode(r);
+      }
+      cur[0] = cur[w_ + 1] = 0;
+      std::swap(prev, cur);
+    }
+  }
+}
+
+Status JpsPlanner::prepare(const Grid& grid) {
+  if (params_status_ != Status::Success || grid.empty()) return Status::InvalidArgument;
+  const bool same_shape = grid.width() == w_ && grid.height() == h_ && bits_valid_;
+  const bool fresh = same_shape && cached_revision_ == grid.revision() && cached_unknown_free_ == params_.unknown_is_free;
+  if (fresh && (!params_.precompute || table_valid_)) return Status::Success;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!fresh) {
+    if (!same_shape) {
+      w_ = grid.width();
+      h_ = grid.height();
+      pw_ = w_ + 2;
+      ph_ = h_ + 2;
+      rw_ = (pw_ + 63) / 64 + 1;  // + 1: a blocked word after each line, so a jump always stops inside it
+      cw_ = (ph_ + 63) / 64 + 1;
+      rows_.assign(static_cast<std::size_t>(ph_) * rw_, 0u);
+      cols_.assign(static_cast<std::size_t>(pw_) * cw_, 0u);
+      nodes_.clear();
+      tcells_.clear();
+      search_ = 0;
+      // The same quantised diagonal as AStarPlanner::prepare() (8 neighbours: pad 1, the same padded size).
+      const double bound = 16.0 * (static_cast<double>(pw_) + ph_);
+      int e = 0;
+      std::frexp(bound, &e);
+      const int k = std::max(0, std::min(45, 52 - e));
+      diag_cost_ = std::ldexp(std::ceil(std::ldexp(kSqrt2, k)), -k);
+    }
+    build_bits(grid);
+    bits_valid_ = true;
+    table_valid_ = false;
+    cached_revision_ = grid.revision();
+    cached_unknown_free_ = params_.unknown_is_free;
+  }
+  const std::size_t n = static_cast<std::size_t>(pw_) * ph_;
+  if (!params_.precompute && nodes_.size() != n) nodes_.assign(n, NodeState{0.0, 0u, 0u});
+  if (params_.precompute && !table_valid_) {
+    build_table();
+    table_valid_ = true;
+  }
+  prepare_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return Status::Success;
+}
+
+PlanResult JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
+  PlanResult r;
+  plan(grid, start, goal, r);
+  return r;
+}
+
+void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // out.path keeps its old cells until the end (a successful query overwrites them without value-initialising
+  // the cells again); every other outcome empties it.
+  out.waypoints.clear();
+  out.cost = 0.0;
+  out.expansions = 0;
+  out.metrics = PathMetrics{};
+  out.message.clear();
+  out.status = Status::NoPath;
+  jump_points_.clear();
+  auto finish = [&]() {
+    if (out.status != Status::Success) out.path.clear();
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (params_status_ != Status::Success) {
+    out.status = Status::InvalidArgument;
+    out.message = "invalid search parameters";
+    return finish();
+  }
+  if (grid.empty()) {
+    fail(out, Status::InvalidStart, "the grid is empty (%d x %d)%.0d%.0d", grid.width(), grid.height(), 0, 0);
+    return finish();
+  }
+  if (!check_endpoint(grid, start, params_.unknown_is_free, out, Status::InvalidStart, "start")) return finish();
+  if (!check_endpoint(grid, goal, params_.unknown_is_free, out, Status::InvalidGoal, "goal")) return finish();
+  prepare(grid);
+  if (params_.precompute)
+    run<true>(start, goal, out);
+  else
+    run<false>(start, goal, out);
+  finish();
+}
+
+template <bool kTable>
+void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
+  // 1. New search number: stamps from earlier searches read as "unvisited".
+  if (search_ >= (std::numeric_limits<std::uint32_t>::max() - 3u) / 2u) {
+    for (NodeState& ns : nodes_) ns.stamp = 0;
+    for (TableCell& c : tcells_) c.node.stamp = 0;
+    search_ = 0;
+  }
+  ++search_;
+  const std::uint32_t open_stamp = 2u * search_, closed_stamp = 2u * search_ + 1u;
+  const int pw = pw_;
+  const std::uint32_t upw = static_cast<std::uint32_t>(pw);
+  const int sxp = start.x + 1, syp = start.y + 1, tx = goal.x + 1, ty = goal.y + 1;
+  const std::uint32_t s = static_cast<std::uint32_t>(syp) * upw + static_cast<std::uint32_t>(sxp);
+  const std::uint32_t t = static_cast<std::uint32_t>(ty) * upw + static_cast<std::uint32_t>(tx);
+  // Search state: NodeState i of nodes_ (online) or of the 32-byte TableCell i (JPS+, beside its jump distances).
+  constexpr std::size_t kNodeStride = kTable ? sizeof(TableCell) / sizeof(NodeState) : 1;
+  static_assert(!kTable || sizeof(TableCell) == 2 * sizeof(NodeState), "TableCell = NodeState + 8 x int16");
+  NodeState* const nodes0 = kTable ? &tcells_.data()->node : nodes_.data();
+  auto node = [nodes0](std::uint32_t i) -> NodeState& { return nodes0[static_cast<std::size_t>(i) * kNodeStride]; };
+  const std::uint64_t* rows = rows_.data();
+  const std::uint64_t* cols = cols_.data();
+  const std::int16_t* table = kTable ? tcells_.data()->jump : nullptr;  // entry (i, d) at table[16 i + d]
+  const int rw = rw_, cw = cw_;
+  const double q = diag_cost_, q1 = diag_cost_ - 1.0;
+  const std::int32_t off[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
+  auto hfun = [tx, ty, q1](int x, int y) {
+    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
+    return dx > dy ? dx + q1 * dy : dy + q1 * dx;
+  };
+  auto fr = [rows, rw](int px, int py) -> bool {
+    return (rows[static_cast<std::size_t>(py) * rw + (px >> 6)] >> (px & 63)) & 1u;
+  };
+  // JPS+ entry of cell idx in direction d: > 0 the next jump point, <= 0 a dead end.
+  auto tab = [table, &off](std::uint32_t idx, int d) -> int {
+    const int v = table[static_cast<std::size_t>(idx) * 16u + static_cast<std::size_t>(d)];
+    if (static_cast<unsigned>(v + kMaxDirect) <= 2u * kMaxDirect) return v;
+    return table_chain(table, idx, d, off[d]);
+  };
+  // Straight jump from (x, y) = cell idx in straight direction d: > 0 a jump point, <= 0 a dead end.
+  auto jump_straight = [&](int d, int x, int y, std::uint32_t idx) -> int {
+    if (kTable) return tab(idx, d);
+    switch (d) {
+      case 0: {
+        const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
+        return jump_up(c - rw, c, c + rw, x);
+      }
+      case 1: {
+        const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
+        return jump_down(c - rw, c, c + rw, x);
+      }
+      case 2: {
+        const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
+        return jump_up(c - cw, c, c + cw, y);
+      }
+      default: {
+        const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
+        return jump_down(c - cw, c, c + cw, y);
+      }
+    }
+  };
+
+  heap_.clear();
+  node(s).g = 0.0;
+  node(s).stamp = open_stamp;
+  node(s).parent = s;
+  heap_push(heap_, {s, g_key(0.0), hfun(sxp, syp)});
+  const std::uint64_t max_exp = params_.max_expansions;
+  const double tlimit = params_.time_limit_s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const FastDiv div_pw(upw);
+  std::uint64_t expansions = 0;
+  bool reached = false;
+  std::uint32_t cur = 0;  // the node being expanded
+  // Relaxes the jump point qi = (x, y) reached from `cur` with cost ng.
+  auto relax = [&](std::uint32_t qi, int x, int y, double ng) {
+    NodeState& nq = node(qi);
+    if (nq.stamp == closed_stamp) return;  // consistent heuristic: a closed node is never improved
+    if (nq.stamp == open_stamp && ng >= nq.g) return;
+    nq.g = ng;
+    nq.stamp = open_stamp;
+    nq.parent = cur;
+    heap_push(heap_, {qi, g_key(ng), ng + hfun(x, y)});
+  };
+  auto reach_goal = [&](double ng) {
+    NodeState& nt = node(t);
+    nt.g = ng;
+    nt.stamp = closed_stamp;
+    nt.parent = cur;
+    reached = true;
+  };
+
+  // 2. Pop the best entry, skip closed (stale) ones, check budgets, expand.
+  while (!heap_.empty()) {
+    const HeapEntry e = heap_pop(heap_);
+    NodeState& cn = node(e.index);
+    if (cn.stamp == closed_stamp) continue;
+    cn.stamp = closed_stamp;
+    if (e.index == t) {  // only when start == goal (otherwise the goal is found during an expansion)
+      reached = true;
+      break;
+    }
+    if (max_exp != 0 && expansions >= max_exp) {
+      out.status = Status::BudgetExceeded;
+      break;
+    }
+    if (tlimit > 0.0 && (expansions & 63u) == 63u &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit) {
+      out.status = Status::BudgetExceeded;
+      break;
+    }
+    ++expansions;
+    cur = e.index;
+    const double g = cn.g;
+    const int y = static_cast<int>(div_pw(cur)), x = static_cast<int>(cur - static_cast<std::uint32_t>(y) * upw);
+    // 3. Arrival direction (the last move of the diagonal-first segment from the parent) and the successor
+    // directions: natural plus forced.
+    unsigned succ;
+    if (cur == s) {
+      succ = 0xFFu;
+    } else {
+      const std::uint32_t pi = cn.parent;
+      const int py = static_cast<int>(div_pw(pi)), px = static_cast<int>(pi - static_cast<std::uint32_t>(py) * upw);
+      const int dx = x - px, dy = y - py, adx = std::abs(dx), ady = std::abs(dy);
+      if (adx == ady) {
+        const int d = dir_of(dx, dy);
+        succ = (1u << d) | (1u << kHori[d]) | (1u << kVert[d]);
+      } else if (adx > ady) {
+        const int sx = dx > 0 ? 1 : -1;
+        succ = 1u << (sx > 0 ? 0 : 1);
+        // sides y - 1 (north) and y + 1 (south): forced when free beside and blocked behind
+        if (fr(x, y - 1) && !fr(x - sx, y - 1)) succ |= (1u << 3) | (1u << (sx > 0 ? 6 : 7));
+        if (fr(x, y + 1) && !fr(x - sx, y + 1)) succ |= (1u << 2) | (1u << (sx > 0 ? 4 : 5));
+      } else {
+        const int sy = dy > 0 ? 1 : -1;
+        succ = 1u << (sy > 0 ? 2 : 3);
+        if (fr(x + 1, y) && !fr(x + 1, y - sy)) succ |= (1u << 0) | (1u << (sy > 0 ? 4 : 6));
+        if (fr(x - 1, y) && !fr(x - 1, y - sy)) succ |= (1u << 1) | (1u << (sy > 0 ? 5 : 7));
+      }
+    }
+    // The goal's direction first: if a ray reaches the goal, the expansion (and the search) ends there.
+    const int gdx = tx - x, gdy = ty - y, agdx = std::abs(gdx), agdy = std::abs(gdy);
+    const int gdir = dir_of(gdx, gdy);  // (gdx, gdy) != (0, 0): the goal is never expanded
+    unsigned order = succ;
+    bool first = (succ >> gdir) & 1u;
+    // 4. Jumps in every successor direction.
+    while (order != 0) {
+      int d;
+      if (first) {
+        d = gdir;
+        first = false;
+      } else {
+        d = ctz64(order);
+      }
+      order &= ~(1u << d);
+      if (d < 4) {
+        const int r = jump_straight(d, x, y, cur);
+        if (d == gdir && agdx + agdy <= std::abs(r)) {  // the goal is on this ray, not beyond its end
+          reach_goal(g + (agdx + agdy));
+          break;
+        }
+        if (r > 0) relax(cur + static_cast<std::uint32_t>(off[d] * r), x + kDx[d] * r, y + kDy[d] * r, g + r);
+        continue;
+      }
+      const int sx = kDx[d], sy = kDy[d], dh = kHori[d], dv = kVert[d];
+      const std::int32_t oh = off[dh], ov = off[dv];
+      if (kTable) {
+        // Diagonal jump points from the table; at each, the two straight entries give the successors.
+        int m = d == gdir ? std::min(agdx, agdy) : 0;  // steps to the cell level with the goal (0: none)
+        int k = 0;
+        std::uint32_t idx = cur;
+        bool done = false;
+        for (;;) {
+          const int v = tab(idx, d);
+          if (m > 0 && m <= k + (v > 0 ? v : -v)) {  // the diagonal reaches the cell level with the goal
+            const int rest = agdx + agdy - 2 * m;
+            const std::uint32_t im = cur + static_cast<std::uint32_t>(off[d] * m);
+            if (rest == 0 || rest <= std::abs(tab(im, agdx > agdy ? dh : dv))) {
+              reach_goal(g + m * q + rest);
+              done = true;
+              break;
+            }
+            m = 0;
+          }
+          if (v <= 0) break;
+          k += v;
+          idx += static_cast<std::uint32_t>(static_cast<std::int64_t>(v) * off[d]);
+          const int cx = x + sx * k, cy = y + sy * k;
+          const double gk = g + k * q;
+          const int rh = tab(idx, dh);
+          if (rh > 0) relax(idx + static_cast<std::uint32_t>(oh * rh), cx + sx * rh, cy, gk + rh);
+          const int rv = tab(idx, dv);
+          if (rv > 0) relax(idx + static_cast<std::uint32_t>(ov * rv), cx, cy + sy * rv, gk + rv);
+        }
+        if (done) break;
+        continue;
+      }
+      // Online: walk the diagonal cell by cell while the 2x2 block is free; two straight jumps per cell.
+      int cx = x, cy = y, k = 0;
+      std::uint32_t idx = cur;
+      const std::int32_t od = off[d];
+      // Steps to the goal's row (goal ahead on it: agdy <= agdx) or column (agdx <= agdy); -1 when not this way.
+      const int krow = d == gdir && agdy <= agdx ? agdy : -1, kcol = d == gdir && agdx <= agdy ? agdx : -1;
+      bool done = false;
+      while (fr(cx + sx, cy) && fr(cx, cy + sy) && fr(cx + sx, cy + sy)) {
+        cx += sx;
+        cy += sy;
+        ++k;
+        idx += static_cast<std::uint32_t>(od);
+        const double gk = g + k * q;
+        const int rh = jump_straight(dh, cx, cy, idx);
+        const int rv = jump_straight(dv, cx, cy, idx);
+        if (k == krow && agdx - k <= std::abs(rh)) {  // on the goal's row (the goal itself when agdx == k)
+          reach_goal(gk + (agdx - k));
+          done = true;
+          break;
+        }
+        if (k == kcol && agdy - k <= std::abs(rv)) {  // on the goal's column
+          reach_goal(gk + (agdy - k));
+          done = true;
+          break;
+        }
+        if (rh > 0) relax(idx + static_cast<std::uint32_t>(oh * rh), cx + sx * rh, cy, gk + rh);
+        if (rv > 0) relax(idx + static_cast<std::uint32_t>(ov * rv), cx, cy + sy * rv, gk + rv);
+      }
+      if (done) break;
+    }
+    if (reached) break;
+  }
+  out.expansions = expansions;
+  if (!reached) {
+    if (out.status != Status::BudgetExceeded) out.status = Status::NoPath;
+    char buf[200];
+    if (out.status == Status::NoPath)
+      std::snprintf(buf, sizeof buf, "no path from (%d, %d) to (%d, %d): the goal is not reachable (%llu nodes expanded)",
+                    int(start.x), int(start.y), int(goal.x), int(goal.y), static_cast<unsigned long long>(expansions));
+    else
+      std::snprintf(buf, sizeof buf, "search budget exceeded after %llu expansions",
+                    static_cast<unsigned long long>(expansions));
+    out.message = buf;
+    return;
+  }
+  out.status = Status::Success;
+  write_path(nodes0, kNodeStride, s, t, out);
+}
+
+void JpsPlanner::write_path(const NodeState* nodes, std::size_t stride, std::uint32_t s, std::uint32_t t,
+                            PlanResult& out) {
+  // 5. Jump points back from the goal, then every cell (diagonal first between consecutive jump points). The
+  // cost is recomputed with the exact sqrt(2); the metrics come from the runs of equal moves.
+  const std::uint32_t upw = static_cast<std::uint32_t>(pw_);
+  for (std::uint32_t qi = t;; qi = nodes[static_cast<std::size_t>(qi) * stride].parent) {
+    const int py = static_cast<int>(qi / upw), px = static_cast<int>(qi - static_cast<std::uint32_t>(py) * upw);
+    jump_points_.push_back({px - 1, py - 1});
+    if (qi == s) break;
+  }
+  std::reverse(jump_points_.begin(), jump_points_.end());
+  std::size_t cells = 1;
+  for (std::size_t i = 1; i < jump_points_.size(); ++i)
+    cells += static_cast<std::size_t>(std::max(std::abs(jump_points_[i].x - jump_points_[i - 1].x),
+                                               std::abs(jump_points_[i].y - jump_points_[i - 1].y)));
+  out.path.resize(cells);  // plan() leaves the old contents: only a longer path value-initialises new cells
+  Cell2* p = out.path.data();
+  *p++ = jump_points_[0];
+  std::uint64_t n_diag = 0, n_straight = 0;
+  PathMetrics& mt = out.metrics;
+  mt.nodes = cells;
+  const double* heading = headings();
+  int prev_dir = -1;
+  auto run_of = [&](int sx, int sy, int len) {
+    if (len <= 0) return;
+    Cell2 c = p[-1];
+    for (int i = 0; i < len; ++i) {
+      c.x += sx;
+      c.y += sy;
+      *p++ = c;
+    }
+    const int d = dir_of(sx, sy);
+    if (d == prev_dir) return;
+    if (prev_dir >= 0) {  // the same turn arithmetic as path_metrics()
+      double dh = heading[d] - heading[prev_dir];
+      while (dh > kPi) dh -= 2.0 * kPi;
+      while (dh < -kPi) dh += 2.0 * kPi;
+      const double ad = std::fabs(dh);
+      if (ad > 1e-9) {
+        ++mt.turns;
+        mt.turning_angle_deg += ad * 180.0 / kPi;
+      }
+    }
+    prev_dir = d;
+  };
+  for (std::size_t i = 1; i < jump_points_.size(); ++i) {
+    const int dx = jump_points_[i].x - jump_points_[i - 1].x, dy = jump_points_[i].y - jump_points_[i - 1].y;
+    const int adx = std::abs(dx), ady = std::abs(dy), sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
+    const int nd = std::min(adx, ady);
+    run_of(sx, sy, nd);
+    if (adx > ady)
+      run_of(sx, 0, adx - nd);
+    else
+      run_of(0, sy, ady - nd);
+    n_diag += static_cast<std::uint64_t>(nd);
+    n_straight += static_cast<std::uint64_t>(std::max(adx, ady) - nd);
+  }
+  out.cost = static_cast<double>(n_straight) + static_cast<double>(n_diag) * kSqrt2;
+  mt.length = out.cost;
+}
+
+PlanResult jps(const Grid& grid, Cell2 start, Cell2 goal, const JpsParams& params) {
+  JpsPlanner p(params);
+  return p.plan(grid, start, goal);
+}
+
+}  // namespace gridnav
