@@ -294,111 +294,176 @@ Status JpsPlanner::set_params(const JpsParams& params) {
 std::size_t JpsPlanner::state_bytes() const {
   return nodes_.capacity() * sizeof(NodeState) + (rows_.capacity() + cols_.capacity()) * sizeof(std::uint64_t) +
          tcells_.capacity() * sizeof(TableCell) + scratch_.capacity() * sizeof(std::int32_t) +
+         scratch_bits_.capacity() * sizeof(std::uint64_t) +
          heap_.capacity() * sizeof(HeapEntry) + jump_points_.capacity() * sizeof(Cell2);
 }
 
+namespace {
+// In-place transpose of a 64 x 64 bit matrix (a[i] bit j <-> a[j] bit i): swaps of 32 x 32, 16 x 16, ... blocks
+// (Hacker's Delight, 7-3), 6 rounds of 32 masked exchanges.
+void transpose64(std::uint64_t* a) {
+  std::uint64_t m = 0x00000000FFFFFFFFull;
+  for (int j = 32; j != 0; j >>= 1, m ^= m << j) {
+    for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
+      const std::uint64_t t = ((a[k] >> j) ^ a[k | j]) & m;
+      a[k] ^= t << j;
+      a[k | j] ^= t;
+    }
+  }
+}
+
+// Bits of line `w` (words) shifted so that bit i of the result is bit i + s of the line (s = -1, 0 or 1).
+inline std::uint64_t shifted(const std::uint64_t* w, int i, int n_words, int s) {
+  if (s == 0) return w[i];
+  if (s > 0) return (w[i] >> 1) | (i + 1 < n_words ? w[i + 1] << 63 : 0u);
+  return (w[i] << 1) | (i > 0 ? w[i - 1] >> 63 : 0u);
+}
+
+// Straight JPS+ entries of one line (a row of rows_ or a column of cols_: free bits c, side lines a and b,
+// n_words words, real cells at positions 1..len, position len + 1 blocked). Entry of position p is written to
+// out[p * stride]. Up (increasing positions): a stop is a blocked cell or a jump point (a side free there and
+// blocked one step before); every cell gets the signed distance to the first stop after it (> 0 a free jump
+// point, <= 0 minus the free cells before a blocked one). Filled segment by segment between stops.
+template <bool kUp, bool kLong>
+void fill_line(const std::uint64_t* a, const std::uint64_t* c, const std::uint64_t* b, int n_words, int len,
+               std::int16_t* out, std::ptrdiff_t stride) {
+  int edge = kUp ? 1 : len;  // the first cell whose entry is not written yet
+  for (int wi = kUp ? 0 : n_words - 1; kUp ? wi < n_words : wi >= 0; wi += kUp ? 1 : -1) {
+    const std::uint64_t A = a[wi], B = b[wi], C = c[wi];
+    std::uint64_t stop;
+    if (kUp) {
+      const std::uint64_t pa = wi > 0 ? a[wi - 1] >> 63 : 0u, pb = wi > 0 ? b[wi - 1] >> 63 : 0u;
+      stop = (A & ~((A << 1) | pa)) | (B & ~((B << 1) | pb)) | ~C;
+    } else {
+      const std::uint64_t na = wi + 1 < n_words ? a[wi + 1] << 63 : 0u, nb = wi + 1 < n_words ? b[wi + 1] << 63 : 0u;
+      stop = (A & ~((A >> 1) | na)) | (B & ~((B >> 1) | nb)) | ~C;
+    }
+    while (stop != 0) {
+      const int bit = kUp ? ctz64(stop) : msb64(stop);
+      stop &= kUp ? stop - 1 : ~(std::uint64_t{1} << bit);
+      const int st = (wi << 6) + bit;
+      if (kUp ? (st < 1) : (st > len)) continue;
+      const bool jp = (C >> bit) & 1u;
+      if (kUp) {
+        const int base = jp ? st : -(st - 1), sgn = jp ? -1 : 1;  // entry of p: base + sgn * p
+        for (int p = edge; p < st; ++p) out[p * stride] = kLong ? encode(base + sgn * p) : static_cast<std::int16_t>(base + sgn * p);
+        edge = st;
+        if (st > len) return;
+      } else {
+        const int base = jp ? -st : st + 1, sgn = jp ? 1 : -1;
+        for (int p = edge; p > st; --p) out[p * stride] = kLong ? encode(base + sgn * p) : static_cast<std::int16_t>(base + sgn * p);
+        edge = st;
+        if (st < 1) return;
+      }
+    }
+  }
+}
+}  // namespace
+
 void JpsPlanner::build_bits(const Grid& grid) {
+  // Row-major bits from the bytes, then the column-major copy by 64 x 64 bit transposes.
   const std::uint8_t* src = grid.data();
   const bool unk = params_.unknown_is_free;
   std::fill(rows_.begin(), rows_.end(), std::uint64_t{0});
-  std::fill(cols_.begin(), cols_.end(), std::uint64_t{0});
   for (int y = 0; y < h_; ++y) {
     const std::uint8_t* srow = src + static_cast<std::size_t>(y) * w_;
     std::uint64_t* rrow = rows_.data() + static_cast<std::size_t>(y + 1) * rw_;
-    const int py = y + 1;
-    const std::uint64_t ybit = std::uint64_t{1} << (py & 63);
-    const int yword = py >> 6;
-    for (int x = 0; x < w_; ++x) {
-      const std::uint8_t v = srow[x];
-      if (v == kFree || (unk && v == kUnknown)) {
-        const int px = x + 1;
-        rrow[px >> 6] |= std::uint64_t{1} << (px & 63);
-        cols_[static_cast<std::size_t>(px) * cw_ + yword] |= ybit;
+    for (int x0 = 0; x0 < w_; x0 += 64) {
+      const int x1 = std::min(w_, x0 + 64);
+      std::uint64_t word = 0;  // bits x0..x1-1 of the row (padded positions x0+1..x1)
+      for (int x = x0; x < x1; ++x) {
+        const std::uint8_t v = srow[x];
+        word |= static_cast<std::uint64_t>(v == kFree || (unk && v == kUnknown)) << (x - x0);
+      }
+      const int px = x0 + 1;
+      rrow[px >> 6] |= word << (px & 63);
+      if ((px & 63) != 0) rrow[(px >> 6) + 1] |= word >> (64 - (px & 63));
+    }
+  }
+  std::uint64_t blk[64];
+  for (int by = 0; by * 64 < ph_; ++by) {
+    for (int bx = 0; bx * 64 < pw_; ++bx) {
+      for (int i = 0; i < 64; ++i) {
+        const int py = by * 64 + i;
+        blk[i] = py < ph_ ? rows_[static_cast<std::size_t>(py) * rw_ + bx] : 0u;
+      }
+      transpose64(blk);
+      for (int i = 0; i < 64; ++i) {
+        const int px = bx * 64 + i;
+        if (px < pw_) cols_[static_cast<std::size_t>(px) * cw_ + by] = blk[i];
       }
     }
   }
 }
 
-// JPS+ jump table: for every free cell and direction, the signed distance of jump_up/jump_down (straight) or of
-// the diagonal walk to its first diagonal jump point (a cell where one of the two component straight entries is
-// a jump point), computed by sweeps against the direction of travel, each entry from its neighbour's.
+// JPS+ jump table: for every free cell and direction, the signed distance of jump_up / jump_down (straight) or
+// of the diagonal walk to its first diagonal jump point (a cell where one of the two component straight entries
+// is a jump point). Straight entries: segment fills between the stops of each row and column (word
+// operations, as the online jumps); diagonal entries: row by row, each from its diagonal neighbour's.
 void JpsPlanner::build_table() {
   const std::size_t n = static_cast<std::size_t>(pw_) * ph_;
   if (tcells_.size() != n) tcells_.assign(n, TableCell{NodeState{0.0, 0u, 0u}, {0, 0, 0, 0, 0, 0, 0, 0}});
-  for (TableCell& c : tcells_) std::fill(c.jump, c.jump + 8, std::int16_t{0});
-  const std::uint64_t* rows = rows_.data();
-  const int rw = rw_;
-  auto fr = [rows, rw](int px, int py) -> bool {
-    return (rows[static_cast<std::size_t>(py) * rw + (px >> 6)] >> (px & 63)) & 1u;
-  };
-  auto step = [](int r) { return r > 0 ? r + 1 : r - 1; };
   TableCell* t = tcells_.data();
-  auto at = [t, this](int px, int py, int d) -> std::int16_t& {
-    return t[static_cast<std::size_t>(py) * pw_ + px].jump[d];
-  };
-  // 1. Straight directions. E/W: along each row; S/N: down/up the columns, a running value per column.
+  constexpr std::ptrdiff_t kCell = sizeof(TableCell) / sizeof(std::int16_t);  // int16 stride of one cell
+  static_assert(sizeof(TableCell) % sizeof(std::int16_t) == 0, "TableCell holds whole int16s");
+  std::int16_t* base = t->jump;
+  const std::uint64_t* rows = rows_.data();
+  const std::uint64_t* cols = cols_.data();
+  // 1. Straight directions: E (0) / W (1) along the rows, S (2) / N (3) along the columns. Lines longer than
+  // kMaxDirect cells need chain markers (kLong).
+  const bool long_rows = w_ > kMaxDirect, long_cols = h_ > kMaxDirect;
   for (int py = 1; py <= h_; ++py) {
-    int r = 0;
-    for (int px = w_; px >= 1; --px) {  // east: entry from the cell to the east
-      const int nx = px + 1;
-      if (!fr(nx, py)) r = 0;
-      else if ((fr(nx, py - 1) && !fr(px, py - 1)) || (fr(nx, py + 1) && !fr(px, py + 1))) r = 1;
-      else r = step(r);
-      at(px, py, 0) = encode(r);
-    }
-    r = 0;
-    for (int px = 1; px <= w_; ++px) {  // west
-      const int nx = px - 1;
-      if (!fr(nx, py)) r = 0;
-      else if ((fr(nx, py - 1) && !fr(px, py - 1)) || (fr(nx, py + 1) && !fr(px, py + 1))) r = 1;
-      else r = step(r);
-      at(px, py, 1) = encode(r);
+    const std::uint64_t* c = rows + static_cast<std::size_t>(py) * rw_;
+    std::int16_t* row = base + static_cast<std::ptrdiff_t>(py) * pw_ * kCell;
+    if (long_rows) {
+      fill_line<true, true>(c - rw_, c, c + rw_, rw_, w_, row + 0, kCell);
+      fill_line<false, true>(c - rw_, c, c + rw_, rw_, w_, row + 1, kCell);
+    } else {
+      fill_line<true, false>(c - rw_, c, c + rw_, rw_, w_, row + 0, kCell);
+      fill_line<false, false>(c - rw_, c, c + rw_, rw_, w_, row + 1, kCell);
     }
   }
+  const std::ptrdiff_t cstride = static_cast<std::ptrdiff_t>(pw_) * kCell;
+  for (int px = 1; px <= w_; ++px) {
+    const std::uint64_t* c = cols + static_cast<std::size_t>(px) * cw_;
+    std::int16_t* col = base + static_cast<std::ptrdiff_t>(px) * kCell;
+    if (long_cols) {
+      fill_line<true, true>(c - cw_, c, c + cw_, cw_, h_, col + 2, cstride);
+      fill_line<false, true>(c - cw_, c, c + cw_, cw_, h_, col + 3, cstride);
+    } else {
+      fill_line<true, false>(c - cw_, c, c + cw_, cw_, h_, col + 2, cstride);
+      fill_line<false, false>(c - cw_, c, c + cw_, cw_, h_, col + 3, cstride);
+    }
+  }
+  // 2. Diagonals, row by row away from the direction's vertical component: the entry of (px, py) comes from the
+  // running value of (px + sx, py + sy) in the previous row (two int32 rows: prev, cur); `legal` holds the
+  // rows' bits of "the diagonal step from here is free" (the 2 x 2 block).
   scratch_.assign(static_cast<std::size_t>(2) * pw_, 0);
-  std::int32_t* run = scratch_.data();
-  std::fill(run, run + pw_, 0);
-  for (int py = h_; py >= 1; --py) {  // south (y + 1): entry from the cell below
-    const int ny = py + 1;
-    for (int px = 1; px <= w_; ++px) {
-      int& r = run[px];
-      if (!fr(px, ny)) r = 0;
-      else if ((fr(px + 1, ny) && !fr(px + 1, py)) || (fr(px - 1, ny) && !fr(px - 1, py))) r = 1;
-      else r = step(r);
-      at(px, py, 2) = encode(r);
-    }
-  }
-  std::fill(run, run + pw_, 0);
-  for (int py = 1; py <= h_; ++py) {  // north (y - 1)
-    const int ny = py - 1;
-    for (int px = 1; px <= w_; ++px) {
-      int& r = run[px];
-      if (!fr(px, ny)) r = 0;
-      else if ((fr(px + 1, ny) && !fr(px + 1, py)) || (fr(px - 1, ny) && !fr(px - 1, py))) r = 1;
-      else r = step(r);
-      at(px, py, 3) = encode(r);
-    }
-  }
-  // 2. Diagonals, row by row away from the direction's vertical component: the entry of (px, py) comes from
-  // the previous row's running value at px + sx (two int32 rows: prev, cur).
+  scratch_bits_.assign(static_cast<std::size_t>(rw_), 0u);
   for (int d = 4; d < 8; ++d) {
     const int sx = kDx[d], sy = kDy[d], dh = kHori[d], dv = kVert[d];
-    std::int32_t* prev = run;
-    std::int32_t* cur = run + pw_;
+    std::int32_t* prev = scratch_.data();
+    std::int32_t* cur = prev + pw_;
+    std::uint64_t* legal = scratch_bits_.data();
     std::fill(prev, prev + 2 * pw_, 0);
     const int y0 = sy < 0 ? 1 : h_, y1 = sy < 0 ? h_ + 1 : 0;
     for (int py = y0; py != y1; py -= sy) {
       const int ny = py + sy;
+      const std::uint64_t* rp = rows + static_cast<std::size_t>(py) * rw_;
+      const std::uint64_t* rn = rows + static_cast<std::size_t>(ny) * rw_;
+      for (int i = 0; i < rw_; ++i) legal[i] = shifted(rp, i, rw_, sx) & rn[i] & shifted(rn, i, rw_, sx);
+      const TableCell* nrow = t + static_cast<std::size_t>(ny) * pw_;
+      TableCell* crow = t + static_cast<std::size_t>(py) * pw_;
+      const bool long_diag = std::min(w_, h_) > kMaxDirect;
       for (int px = 1; px <= w_; ++px) {
         const int nx = px + sx;
-        int r;
-        if (!(fr(nx, py) && fr(px, ny) && fr(nx, ny))) r = 0;
-        else if (at(nx, ny, dh) > 0 || at(nx, ny, dv) > 0) r = 1;
-        else r = step(prev[nx]);
+        const unsigned ok = (legal[px >> 6] >> (px & 63)) & 1u;
+        const unsigned jp = static_cast<unsigned>(nrow[nx].jump[dh] > 0) | static_cast<unsigned>(nrow[nx].jump[dv] > 0);
+        const int pv = prev[nx];
+        const int r = ok ? (jp ? 1 : pv + 2 * (pv > 0) - 1) : 0;
         cur[px] = r;
-        at(px, py, d) = encode(r);
+        crow[px].jump[d] = long_diag ? encode(r) : static_cast<std::int16_t>(r);
       }
-      cur[0] = cur[w_ + 1] = 0;
       std::swap(prev, cur);
     }
   }

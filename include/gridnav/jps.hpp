@@ -104,7 +104,8 @@ class JpsPlanner {
   double prepare_time_s_ = 0.0;
   std::vector<std::uint64_t> rows_;  // free bits, row-major: word (py * rw_ + i) holds padded columns 64i..64i+63
   std::vector<std::uint64_t> cols_;  // free bits, column-major: word (px * cw_ + i) holds padded rows 64i..64i+63
-  std::vector<std::int32_t> scratch_;  // table build: running distances of two rows
+  std::vector<std::int32_t> scratch_;        // table build: running diagonal distances of two rows
+  std::vector<std::uint64_t> scratch_bits_;  // table build: one row of "diagonal step free" bits
   std::vector<NodeState> nodes_;     // online: search state per padded cell
   std::vector<TableCell> tcells_;    // JPS+: search state and jump distances per padded cell
   std::vector<HeapEntry> heap_;
