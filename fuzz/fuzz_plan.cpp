@@ -11,7 +11,11 @@
 //  * SUCCESS / NO_PATH agree with a reference Dijkstra; with an admissible heuristic and no dynamic
 //    weight the cost equals the reference optimum; BUDGET_EXCEEDED only with a budget, at the budget;
 //  * shortcut_path of a found path (no corner cutting): a subsequence with the same ends, never longer,
-//    and none of its segments touches a blocked or outside square (the same separating-axis reference).
+//    and none of its segments touches a blocked or outside square (the same separating-axis reference);
+//  * for 8 neighbours without corner cutting, JpsPlanner (online and JPS+) on the same grid and on a copy of it
+//    embedded in a blocked frame at an offset of 48..63 cells (so its lines cross 64-bit words): the same
+//    statuses, the reference optimum as cost, a path legal under the swept-cell rule whose length is the cost,
+//    jump points from start to goal, and BUDGET_EXCEEDED only with a budget, at the budget.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +23,7 @@
 #include <limits>
 #include <vector>
 
+#include "gridnav/jps.hpp"
 #include "gridnav/path_smoothing.hpp"
 #include "gridnav/search.hpp"
 
@@ -95,6 +100,64 @@ struct World {
 };
 
 int coord(std::uint8_t b, int extent) { return static_cast<int>(b % (extent + 2)) - 1; }
+
+// JpsPlanner against the reference (8 neighbours, no corner cutting): on the grid itself and embedded at
+// (ox, oy) in a blocked frame (the same problem, shifted).
+void check_jps(const World& wd, Cell2 s, Cell2 g, std::uint64_t budget, int ox, int oy) {
+  const int bw = wd.w + ox + 9, bh = wd.h + oy + 9;  // frame: ox / oy blocked cells before, 9 after
+  std::vector<std::uint8_t> big(static_cast<std::size_t>(bw) * bh, kOccupied);
+  for (int y = 0; y < wd.h; ++y)
+    for (int x = 0; x < wd.w; ++x)
+      big[static_cast<std::size_t>(y + oy) * bw + (x + ox)] = wd.cells[static_cast<std::size_t>(y) * wd.w + x];
+  std::vector<std::uint8_t> small = wd.cells;
+  const Grid grids[2] = {Grid::view(small.data(), wd.w, wd.h), Grid::view(big.data(), bw, bh)};
+  const bool s_free = wd.free(s.x, s.y), g_free = wd.free(g.x, g.y);
+  const double opt = s_free && g_free ? wd.dijkstra(s.x, s.y)[static_cast<std::size_t>(g.y) * wd.w + g.x]
+                                      : std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 2; ++k) {
+    const int dx = k ? ox : 0, dy = k ? oy : 0;
+    // Endpoints outside the small grid stay outside the big one's free area (the frame is blocked).
+    const Cell2 ss{s.x + dx, s.y + dy}, gg{g.x + dx, g.y + dy};
+    for (bool pre : {false, true}) {
+      JpsParams p;
+      p.precompute = pre;
+      p.unknown_is_free = wd.unk_free;
+      p.max_expansions = budget;
+      JpsPlanner planner(p);
+      PlanResult r;
+      planner.plan(grids[k], ss, gg, r);
+      if (!s_free) {
+        if (r.status != Status::InvalidStart) std::abort();
+        continue;
+      }
+      if (!g_free) {
+        if (r.status != Status::InvalidGoal) std::abort();
+        continue;
+      }
+      if (r.status == Status::BudgetExceeded) {
+        if (budget == 0 || r.expansions != budget || !r.path.empty()) std::abort();
+        continue;
+      }
+      if (r.status == Status::NoPath) {
+        if (std::isfinite(opt) || !r.path.empty()) std::abort();
+        continue;
+      }
+      if (r.status != Status::Success || !std::isfinite(opt)) std::abort();
+      if (budget != 0 && r.expansions > budget) std::abort();
+      if (r.path.empty() || r.path.front() != ss || r.path.back() != gg) std::abort();
+      const std::vector<Cell2>& jp = planner.jump_points();
+      if (jp.empty() || jp.front() != ss || jp.back() != gg) std::abort();
+      double len = 0.0;
+      for (std::size_t i = 1; i < r.path.size(); ++i) {
+        const int mx = r.path[i].x - r.path[i - 1].x, my = r.path[i].y - r.path[i - 1].y;
+        if (!wd.legal(r.path[i - 1].x - dx, r.path[i - 1].y - dy, mx, my)) std::abort();
+        len += std::sqrt(double(mx * mx + my * my));
+      }
+      if (std::fabs(len - r.cost) > 1e-9 * (1.0 + len)) std::abort();
+      if (std::fabs(r.cost - opt) > 1e-9 * (1.0 + opt)) std::abort();
+    }
+  }
+}
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -118,6 +181,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::uint8_t kMap[5] = {kFree, kFree, kFree, kOccupied, kUnknown};
   wd.cells.assign(static_cast<std::size_t>(wd.w) * wd.h, kFree);
   for (std::size_t i = 0; i < wd.cells.size() && 8 + i < size; ++i) wd.cells[i] = kMap[data[8 + i] % 5];
+
+  if (wd.nbh == 8 && !wd.cc) check_jps(wd, s, g, p.max_expansions, 48 + (data[0] >> 4), 48 + (data[1] >> 4));
 
   Grid grid = Grid::view(wd.cells.data(), wd.w, wd.h);
   AStarPlanner planner(p);
