@@ -12,6 +12,7 @@ namespace py = pybind11;
 void bind_status(py::module_& m);
 void bind_grid(py::module_& m);
 void bind_search(py::module_& m);
+void bind_jps(py::module_& m);
 void bind_movingai(py::module_& m);
 void bind_concave(py::module_& m);
 void bind_hho(py::module_& m);

@@ -6,6 +6,7 @@ PYBIND11_MODULE(_core, m) {
   gridnav_py::bind_status(m);
   gridnav_py::bind_grid(m);
   gridnav_py::bind_search(m);
+  gridnav_py::bind_jps(m);
   gridnav_py::bind_movingai(m);
   gridnav_py::bind_concave(m);
   gridnav_py::bind_hho(m);

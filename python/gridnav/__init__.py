@@ -8,6 +8,7 @@ OctoMap), and the drivers that reproduce both papers' experiments.
 from ._core import FREE, OCCUPIED, UNKNOWN, Grid, PathMetrics, PlanResult, Status
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics, shortcut_path
+from .jps import JPS
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
@@ -26,6 +27,7 @@ __all__ = [
     "ConcaveShapes",
     "DEFAULT_CONCAVE_SHAPES",
     "ImprovedAStar",
+    "JPS",
     "detect_concave",
     "DWA",
     "DWAConfig",

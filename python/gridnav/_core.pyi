@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'JpsParams', 'JpsPlanner', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -497,6 +497,80 @@ class AStarPlanner:
     @property
     def state_bytes(self) -> int:
         ...
+class JpsParams:
+    """
+    Parameters of a Jump Point Search planner (include/gridnav/jps.hpp).
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> Validation:
+        ...
+    @property
+    def max_expansions(self) -> int:
+        """
+        budget on expanded jump points, 0 = unlimited
+        """
+    @max_expansions.setter
+    def max_expansions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def precompute(self) -> bool:
+        """
+        JPS+: jump distances precomputed per grid revision
+        """
+    @precompute.setter
+    def precompute(self, arg0: bool) -> None:
+        ...
+    @property
+    def time_limit_s(self) -> float:
+        """
+        wall-clock budget in seconds, 0 = unlimited
+        """
+    @time_limit_s.setter
+    def time_limit_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unknown_is_free(self) -> bool:
+        """
+        plan through unknown cells
+        """
+    @unknown_is_free.setter
+    def unknown_is_free(self, arg0: bool) -> None:
+        ...
+class JpsPlanner:
+    def __init__(self, params: JpsParams) -> None:
+        ...
+    def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
+        ...
+    def prepare(self, grid: Grid) -> Status:
+        """
+        builds the bit copies (and the JPS+ table) for the grid's current revision
+        """
+    def set_params(self, arg0: JpsParams) -> Status:
+        ...
+    @property
+    def jump_points(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        (K, 2) int64 jump points of the last successful query, start and goal included
+        """
+    @property
+    def params(self) -> JpsParams:
+        ...
+    @property
+    def prepare_time_s(self) -> float:
+        """
+        seconds of the last rebuild
+        """
+    @property
+    def state_bytes(self) -> int:
+        """
+        bytes held in total
+        """
+    @property
+    def table_bytes(self) -> int:
+        """
+        bytes of the JPS+ jump table
+        """
 class ConcaveShape:
     """
     One oriented shape of a concave-shape library.

@@ -60,6 +60,18 @@ def _dijkstra(**kw: Any) -> Any:
     return AStar(**{"neighborhood": 8, "heuristic": "zero", **kw})
 
 
+def _jps(**kw: Any) -> Any:
+    from .jps import JPS
+
+    return JPS(**kw)
+
+
+def _jps_plus(**kw: Any) -> Any:
+    from .jps import JPS
+
+    return JPS(**{"precompute": True, **kw})
+
+
 def _improved(**kw: Any) -> Any:
     from .improved import ImprovedAStar
 
@@ -77,6 +89,10 @@ _PLANNERS: Tuple[PlannerSpec, ...] = (
     PlannerSpec("astar24", "24-neighbour A*", "A* over the 5 x 5 block, long moves checked against every swept "
                 "cell, Euclidean h", _astar24, True),
     PlannerSpec("dijkstra", "Dijkstra (8-neighbour)", "8-neighbour Dijkstra (A* with h = 0)", _dijkstra, True),
+    PlannerSpec("jps", "JPS (8-neighbour)", "Jump Point Search, online block-based jumps: astar's problem and "
+                "optimum, far fewer expansions", _jps, True),
+    PlannerSpec("jps+", "JPS+ (8-neighbour)", "Jump Point Search with jump distances precomputed per grid "
+                "revision (16 bytes per cell)", _jps_plus, True),
     PlannerSpec("improved-astar", "Improved A*", "the improved-A* paper: 24 neighbours, dynamic weight L(d), "
                 "concave penalty sigma", _improved, False),
     PlannerSpec("hho", "HHO", "Harris Hawks Optimization over waypoints (tuned encoding, docs/hho.md), seeded",
