@@ -12,9 +12,11 @@
 //  jps (needs -DGRIDNAV_WARTHOG_JPS and warthog-jps): gridnav JpsPlanner online (jps) and with precomputed
 //    tables (jps+), warthog-jps's jps (JPS (B), online block-based jumps) and jps2+ (JPS+ (B+P)). One line per
 //    query:  index  optimal  cost x4  expansions x4  ns x4   (order: gridnav jps, gridnav jps+, warthog jps,
-//    warthog jps2+), then one line "#prep" with the preprocessing: gridnav jps+ table build ms, warthog jps2+
-//    table build ms (median of 5 fresh builds each), gridnav online bit-copy build ms, warthog online rotated-map
-//    build ms, bytes per map cell of the gridnav jump table, of gridnav's whole JPS+ state, of warthog's table.
+//    warthog jps2+), then one line "#prep" with the preprocessing (medians of 5): gridnav jps+ first build ms (a
+//    new planner: allocation, bit copies, table), warthog jps2+ build ms (a new expansion policy: rotated map and
+//    jump table), gridnav online first build ms, warthog online build ms, gridnav jps+ rebuild ms after a grid
+//    change (same planner: bit copies and table), gridnav online rebuild ms, then bytes per map cell of gridnav's
+//    jump table, of gridnav's whole JPS+ state, of warthog's jump table.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -204,7 +206,7 @@ int main(int argc, char** argv) {
   using OfflineExp = jps::search::jps_prune_expansion_policy<jps::jump::jump_point_offline<>>;
   // Preprocessing: median of 5 fresh builds each (gridnav: a new planner's prepare(); warthog: a new expansion
   // policy, whose constructor rotates the map and, for jps2+, computes its jump table).
-  std::vector<double> pg, pw, pgo, pwo;
+  std::vector<double> pg, pw, pgo, pwo, rg, rgo;
   std::size_t g_table = 0, g_state = 0;
   for (int i = 0; i < 5; ++i) {
     gridnav::JpsParams jp;
@@ -219,6 +221,10 @@ int main(int argc, char** argv) {
     g_state = fresh.state_bytes();
     pw.push_back(ms_of([&] { OfflineExp e(&wmap); }));
     pwo.push_back(ms_of([&] { OnlineExp e(&wmap); }));
+    grid.touch();  // a new revision: the next prepare() rebuilds in the buffers it has
+    rg.push_back(ms_of([&] { fresh.prepare(grid); }));
+    grid.touch();
+    rgo.push_back(ms_of([&] { online.prepare(grid); }));
   }
   gridnav::JpsParams pp;
   pp.precompute = true;
@@ -240,8 +246,9 @@ int main(int argc, char** argv) {
   compare(qs, rs, repeat);
   const double cells = static_cast<double>(grid.width()) * grid.height();
   const double w_table = 16.0 * static_cast<double>(wmap.width()) * wmap.height();  // 8 x int16 per padded cell
-  std::printf("#prep\t%.3f\t%.3f\t%.3f\t%.3f\t%.2f\t%.2f\t%.2f\n", median(pg), median(pw), median(pgo), median(pwo),
-              static_cast<double>(g_table) / cells, static_cast<double>(g_state) / cells, w_table / cells);
+  std::printf("#prep\t%.3f\t%.3f\t%.3f\t%.3f\t%.3f\t%.3f\t%.2f\t%.2f\t%.2f\n", median(pg), median(pw), median(pgo),
+              median(pwo), median(rg), median(rgo), static_cast<double>(g_table) / cells,
+              static_cast<double>(g_state) / cells, w_table / cells);
 #endif
   return 0;
 }

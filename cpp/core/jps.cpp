@@ -620,7 +620,8 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
   heap_push(heap_, {s, g_key(0.0), hfun(sxp, syp)});
   const std::uint64_t max_exp = params_.max_expansions;
   const double tlimit = params_.time_limit_s;
-  const auto t0 = std::chrono::steady_clock::now();
+  // The clock only with a time limit (a short query costs about as much as two clock reads).
+  const auto t0 = tlimit > 0.0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   const FastDiv div_pw(upw);
   std::uint64_t expansions = 0;
   bool reached = false;

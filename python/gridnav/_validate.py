@@ -21,6 +21,10 @@ def check_grid(grid: Any, name: str = "grid") -> Grid:
 
 def check_cell(value: Any, name: str) -> tuple[int, int]:
     """A cell (x, y) of two integers (numpy integers accepted, bools and floats rejected)."""
+    if type(value) is tuple and len(value) == 2 and type(value[0]) is int and type(value[1]) is int:
+        # Fast path (a planner query's common case): isinstance(v, numbers.Integral) costs about 1 us.
+        x, y = value
+        return min(max(x, _INT32_MIN), _INT32_MAX), min(max(y, _INT32_MIN), _INT32_MAX)
     if isinstance(value, (str, bytes)) or not hasattr(value, "__len__"):
         raise TypeError(f"{name} must be a pair of integer cell indices (x, y), got {value!r}")
     if len(value) != 2:
