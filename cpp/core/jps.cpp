@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "gridnav/jps.hpp"
 
@@ -295,7 +296,7 @@ std::size_t JpsPlanner::state_bytes() const {
   return nodes_.capacity() * sizeof(NodeState) + (rows_.capacity() + cols_.capacity()) * sizeof(std::uint64_t) +
          tcells_.capacity() * sizeof(TableCell) + scratch_.capacity() * sizeof(std::int32_t) +
          scratch_bits_.capacity() * sizeof(std::uint64_t) +
-         heap_.capacity() * sizeof(HeapEntry) + jump_points_.capacity() * sizeof(Cell2);
+         (heap_.capacity() + stack_.capacity()) * sizeof(HeapEntry) + jump_points_.capacity() * sizeof(Cell2);
 }
 
 namespace {
@@ -614,6 +615,7 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
   };
 
   heap_.clear();
+  stack_.clear();
   node(s).g = 0.0;
   node(s).stamp = open_stamp;
   node(s).parent = s;
@@ -626,6 +628,7 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
   std::uint64_t expansions = 0;
   bool reached = false;
   std::uint32_t cur = 0;  // the node being expanded
+  HeapKey bound{};        // a successor whose key is below it goes on the stack (kept sorted, best on top)
   // Relaxes the jump point qi = (x, y) reached from `cur` with cost ng.
   auto relax = [&](std::uint32_t qi, int x, int y, double ng) {
     NodeState& nq = node(qi);
@@ -634,7 +637,14 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
     nq.g = ng;
     nq.stamp = open_stamp;
     nq.parent = cur;
-    heap_push(heap_, {qi, g_key(ng), ng + hfun(x, y)});
+    const HeapEntry ne{qi, g_key(ng), ng + hfun(x, y)};
+    const HeapKey kn = heap_key(ne);
+    if (kn < bound) {  // better than the node being expanded (same f, larger g) and than the stack's top
+      stack_.push_back(ne);
+      bound = kn;
+    } else {
+      heap_push(heap_, ne);
+    }
   };
   auto reach_goal = [&](double ng) {
     NodeState& nt = node(t);
@@ -644,9 +654,17 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
     reached = true;
   };
 
-  // 2. Pop the best entry, skip closed (stale) ones, check budgets, expand.
-  while (!heap_.empty()) {
-    const HeapEntry e = heap_pop(heap_);
+  // 2. Pop the best entry, skip closed (stale) ones, check budgets, expand. The next entry is the better of the
+  // stack's top and the heap's top, so the order is exactly the heap's (AStarPlanner's stack, round 2 of
+  // docs/performance.md): successors with the parent's f and a larger g skip the heap's sifts.
+  while (!heap_.empty() || !stack_.empty()) {
+    HeapEntry e;
+    if (!stack_.empty() && (heap_.empty() || heap_key(stack_.back()) < heap_key(heap_.front()))) {
+      e = stack_.back();
+      stack_.pop_back();
+    } else {
+      e = heap_pop(heap_);
+    }
     NodeState& cn = node(e.index);
     if (cn.stamp == closed_stamp) continue;
     cn.stamp = closed_stamp;
@@ -665,6 +683,7 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
     }
     ++expansions;
     cur = e.index;
+    bound = heap_key(e);
     const double g = cn.g;
     const int y = static_cast<int>(div_pw(cur)), x = static_cast<int>(cur - static_cast<std::uint32_t>(y) * upw);
     // 3. Arrival direction (the last move of the diagonal-first segment from the parent) and the successor
@@ -750,32 +769,55 @@ void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
         continue;
       }
       // Online: walk the diagonal cell by cell while the 2x2 block is free; two straight jumps per cell.
-      int cx = x, cy = y, k = 0;
-      std::uint32_t idx = cur;
-      const std::int32_t od = off[d];
       // Steps to the goal's row (goal ahead on it: agdy <= agdx) or column (agdx <= agdy); -1 when not this way.
       const int krow = d == gdir && agdy <= agdx ? agdy : -1, kcol = d == gdir && agdx <= agdy ? agdx : -1;
       bool done = false;
-      while (fr(cx + sx, cy) && fr(cx, cy + sy) && fr(cx + sx, cy + sy)) {
-        cx += sx;
-        cy += sy;
-        ++k;
-        idx += static_cast<std::uint32_t>(od);
-        const double gk = g + k * q;
-        const int rh = jump_straight(dh, cx, cy, idx);
-        const int rv = jump_straight(dv, cx, cy, idx);
-        if (k == krow && agdx - k <= std::abs(rh)) {  // on the goal's row (the goal itself when agdx == k)
-          reach_goal(gk + (agdx - k));
-          done = true;
-          break;
+      // One instantiation per diagonal: the jump directions are constants, the row and column pointers move
+      // with the walk (no index arithmetic per step).
+      auto walk = [&](auto sx_c, auto sy_c) {
+        constexpr int sx = decltype(sx_c)::value, sy = decltype(sy_c)::value;
+        int cx = x, cy = y, k = 0;
+        std::uint32_t idx = cur;
+        const std::uint64_t* rp = rows + static_cast<std::size_t>(y) * rw;  // row cy
+        const std::uint64_t* cp = cols + static_cast<std::size_t>(x) * cw;  // column cx
+        for (;;) {
+          // 2x2 block: (cx + sx, cy) in row cy; (cx, cy + sy) and (cx + sx, cy + sy) in the next row
+          const std::uint64_t* rn = rp + sy * rw;
+          const int lo = sx > 0 ? cx : cx - 1;  // the pair of bits lo, lo + 1 of the next row
+          std::uint64_t pair = rn[lo >> 6] >> (lo & 63);
+          if ((lo & 63) == 63) pair |= rn[(lo >> 6) + 1] << 1;
+          const int fx = cx + sx;
+          if ((pair & 3u) != 3u || !((rp[fx >> 6] >> (fx & 63)) & 1u)) break;
+          cx += sx;
+          cy += sy;
+          ++k;
+          idx += static_cast<std::uint32_t>(sy * pw + sx);
+          rp = rn;
+          cp += sx * cw;
+          const double gk = g + k * q;
+          const int rh = sx > 0 ? jump_up(rp - rw, rp, rp + rw, cx) : jump_down(rp - rw, rp, rp + rw, cx);
+          const int rv = sy > 0 ? jump_up(cp - cw, cp, cp + cw, cy) : jump_down(cp - cw, cp, cp + cw, cy);
+          if (k == krow && agdx - k <= std::abs(rh)) {  // on the goal's row (the goal itself when agdx == k)
+            reach_goal(gk + (agdx - k));
+            done = true;
+            return;
+          }
+          if (k == kcol && agdy - k <= std::abs(rv)) {  // on the goal's column
+            reach_goal(gk + (agdy - k));
+            done = true;
+            return;
+          }
+          if (rh > 0) relax(idx + static_cast<std::uint32_t>(sx * rh), cx + sx * rh, cy, gk + rh);
+          if (rv > 0) relax(idx + static_cast<std::uint32_t>(sy * pw * rv), cx, cy + sy * rv, gk + rv);
         }
-        if (k == kcol && agdy - k <= std::abs(rv)) {  // on the goal's column
-          reach_goal(gk + (agdy - k));
-          done = true;
-          break;
-        }
-        if (rh > 0) relax(idx + static_cast<std::uint32_t>(oh * rh), cx + sx * rh, cy, gk + rh);
-        if (rv > 0) relax(idx + static_cast<std::uint32_t>(ov * rv), cx, cy + sy * rv, gk + rv);
+      };
+      using P = std::integral_constant<int, 1>;
+      using M = std::integral_constant<int, -1>;
+      switch (d) {
+        case 4: walk(P{}, P{}); break;
+        case 5: walk(M{}, P{}); break;
+        case 6: walk(P{}, M{}); break;
+        default: walk(M{}, M{}); break;
       }
       if (done) break;
     }

@@ -60,9 +60,12 @@ class JpsPlanner {
   std::size_t table_bytes() const { return tcells_.capacity() * sizeof(TableCell::jump); }
   /// Bytes held in total: per-cell search state, bit copies, jump table, open list, scratch.
   std::size_t state_bytes() const;
-  /// Pre-sizes the open list (`entries` of 16 bytes) so that queries whose open list stays below it never
+  /// Pre-sizes the open list (heap and stack, `entries` of 16 bytes each) so that queries whose open list stays below it never
   /// allocate; the per-cell buffers are sized by the first query on a grid of a given shape.
-  void reserve_open_list(std::size_t entries) { heap_.reserve(entries); }
+  void reserve_open_list(std::size_t entries) {
+    heap_.reserve(entries);
+    stack_.reserve(entries);
+  }
 
   /// One open-list entry, 16 bytes; read as a little-endian 128-bit integer it is the heap key
   /// (f, then larger g, then smaller index).
@@ -109,6 +112,8 @@ class JpsPlanner {
   std::vector<NodeState> nodes_;     // online: search state per padded cell
   std::vector<TableCell> tcells_;    // JPS+: search state and jump distances per padded cell
   std::vector<HeapEntry> heap_;
+  // Successors better (in heap order) than the node whose expansion pushed them, sorted, best on top.
+  std::vector<HeapEntry> stack_;
   std::vector<Cell2> jump_points_;
   std::uint32_t search_ = 0;
 };
