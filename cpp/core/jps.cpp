@@ -470,8 +470,14 @@ void JpsPlanner::build_table() {
   }
 }
 
+// Cell indices are 32-bit and index offsets are int products: the padded grid must stay below 2^31 cells.
+bool JpsPlanner::fits(const Grid& grid) {
+  const std::uint64_t cells = (static_cast<std::uint64_t>(grid.width()) + 2u) * (static_cast<std::uint64_t>(grid.height()) + 2u);
+  return cells < (std::uint64_t{1} << 31);
+}
+
 Status JpsPlanner::prepare(const Grid& grid) {
-  if (params_status_ != Status::Success || grid.empty()) return Status::InvalidArgument;
+  if (params_status_ != Status::Success || grid.empty() || !fits(grid)) return Status::InvalidArgument;
   const bool same_shape = grid.width() == w_ && grid.height() == h_ && bits_valid_;
   const bool fresh = same_shape && cached_revision_ == grid.revision() && cached_unknown_free_ == params_.unknown_is_free;
   if (fresh && (!params_.precompute || table_valid_)) return Status::Success;
@@ -544,6 +550,11 @@ void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   }
   if (!check_endpoint(grid, start, params_.unknown_is_free, out, Status::InvalidStart, "start")) return finish();
   if (!check_endpoint(grid, goal, params_.unknown_is_free, out, Status::InvalidGoal, "goal")) return finish();
+  if (!fits(grid)) {
+    fail(out, Status::InvalidArgument, "the %d x %d grid is too large for JpsPlanner (2^31 padded cells at most)%.0d%.0d",
+         grid.width(), grid.height(), 0, 0);
+    return finish();
+  }
   prepare(grid);
   if (params_.precompute)
     run<true>(start, goal, out);

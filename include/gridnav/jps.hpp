@@ -42,7 +42,8 @@ class JpsPlanner {
   Status set_params(const JpsParams& params);
   const JpsParams& params() const { return params_; }  ///< the current parameters
 
-  /// Plans from start to goal (cells). `path` holds every cell, start and goal included.
+  /// Plans from start to goal (cells). `path` holds every cell, start and goal included. A grid of 2^31 padded
+  /// cells or more ((width + 2) * (height + 2)) gives InvalidArgument.
   PlanResult plan(const Grid& grid, Cell2 start, Cell2 goal);
   /// As plan(), writing into `out` so its vectors' capacity is reused.
   void plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out);
@@ -52,7 +53,7 @@ class JpsPlanner {
   const std::vector<Cell2>& jump_points() const { return jump_points_; }
 
   /// Builds the bit copies (and, with precompute, the jump table) for the grid's current revision unless they
-  /// are current; plan() calls it. Returns InvalidArgument for invalid parameters or an empty grid.
+  /// are current; plan() calls it. Returns InvalidArgument for invalid parameters, an empty or a too large grid.
   Status prepare(const Grid& grid);
   /// Wall-clock seconds of the last rebuild done by prepare() (bit copies + jump table), 0 before the first.
   double prepare_time_s() const { return prepare_time_s_; }
@@ -90,6 +91,7 @@ class JpsPlanner {
   };
   template <bool kTable>
   void run(Cell2 start, Cell2 goal, PlanResult& out);
+  static bool fits(const Grid& grid);
   void write_path(const NodeState* nodes, std::size_t stride, std::uint32_t s, std::uint32_t t, PlanResult& out);
   void build_bits(const Grid& grid);
   void build_table();

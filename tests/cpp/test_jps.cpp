@@ -230,6 +230,18 @@ TEST(Jps, Statuses) {
   EXPECT_TRUE(JpsParams{}.validate().ok());
 }
 
+TEST(Jps, TooLargeGridIsAStatus) {
+  // 50000 x 50000 cells: padded, more than 2^31 (32-bit indices, int offsets). A view over two bytes: only the
+  // endpoints are read before the size check.
+  std::uint8_t cells[2] = {kFree, kFree};
+  const Grid huge = Grid::view(cells, 50000, 50000);
+  JpsPlanner p;
+  const PlanResult r = p.plan(huge, {0, 0}, {1, 0});
+  EXPECT_EQ(r.status, Status::InvalidArgument);
+  EXPECT_NE(r.message.find("too large"), std::string::npos);
+  EXPECT_EQ(p.prepare(huge), Status::InvalidArgument);
+}
+
 TEST(Jps, FailedQueryAfterSuccessClearsTheResult) {
   const Grid g = grid_from_rows({"....", ".##.", "...."});
   JpsPlanner p;
