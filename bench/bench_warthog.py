@@ -233,6 +233,18 @@ def render_jps(rows: List[Dict], args, info: str, core_src: Path, jps_src: Path)
         p = r["prep"]
         lines.append(f"| {r['map']} | {p[0]:.2f} | {p[4]:.2f} | {p[1]:.2f} | {p[2]:.2f} | {p[5]:.2f} | {p[3]:.2f} | "
                      f"{p[6]:.2f} | {p[7]:.2f} | {p[8]:.2f} |")
+    over = [r["map"] for r in rows if r["med_us"][0] > r["med_us"][2] or r["med_us"][1] > r["med_us"][3]]
+    slower = [r["map"] for r in rows if r["med_us"][1] > r["med_us"][0]]
+    lines += [
+        "",
+        "Ratios above 1.00: " + (", ".join(over) if over else "none") + ". On the tiny arena (49 x 49, one or two "
+        "expansions per query, well under a microsecond) the per-query fixed work dominates: callgrind counts about "
+        "2,200 instructions per JPS+ query in gridnav's plan(), 540 of them writing every cell of the path and its "
+        "metrics, which warthog does not do (docs/performance.md, \"Jump Point Search\"). gridnav's JPS+ is slower "
+        "than its online JPS on: " + (", ".join(slower) if slower else "none") + "; where jump distances are short "
+        "the 32-byte records (8.5 MB on 512 x 512) are a cache-miss source that the 64 KB bit copies are not "
+        "(cachegrind, same section of docs/performance.md).",
+    ]
     return "\n".join(lines)
 
 

@@ -856,8 +856,9 @@ void JpsPlanner::write_path(const NodeState* nodes, std::size_t stride, std::uin
   // 5. Jump points back from the goal, then every cell (diagonal first between consecutive jump points). The
   // cost is recomputed with the exact sqrt(2); the metrics come from the runs of equal moves.
   const std::uint32_t upw = static_cast<std::uint32_t>(pw_);
+  const FastDiv div_pw(upw);
   for (std::uint32_t qi = t;; qi = nodes[static_cast<std::size_t>(qi) * stride].parent) {
-    const int py = static_cast<int>(qi / upw), px = static_cast<int>(qi - static_cast<std::uint32_t>(py) * upw);
+    const int py = static_cast<int>(div_pw(qi)), px = static_cast<int>(qi - static_cast<std::uint32_t>(py) * upw);
     jump_points_.push_back({px - 1, py - 1});
     if (qi == s) break;
   }
