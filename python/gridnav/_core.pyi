@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'JpsParams', 'JpsPlanner', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'COST_FREE', 'COST_INSCRIBED', 'COST_LETHAL', 'COST_UNKNOWN', 'ConcaveLibrary', 'ConcaveShape', 'Costmap', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'InflationParams', 'JpsParams', 'JpsPlanner', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'inflation_cost', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'snap_goal', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -25,13 +25,19 @@ class Status:
       INVALID_ARGUMENT
     
       PARSE_ERROR
+    
+      START_IN_INSCRIBED
+    
+      GOAL_IN_INSCRIBED
     """
     BUDGET_EXCEEDED: typing.ClassVar[Status]
+    GOAL_IN_INSCRIBED: typing.ClassVar[Status]
     INVALID_ARGUMENT: typing.ClassVar[Status]
     INVALID_GOAL: typing.ClassVar[Status]
     INVALID_START: typing.ClassVar[Status]
     NO_PATH: typing.ClassVar[Status]
     PARSE_ERROR: typing.ClassVar[Status]
+    START_IN_INSCRIBED: typing.ClassVar[Status]
     SUCCESS: typing.ClassVar[Status]
     __members__: typing.ClassVar[dict[str, Status]]
     @typing.overload
@@ -94,6 +100,13 @@ class Grid:
     `unknown` (optional mask) marks unobserved cells, which planners treat as blocked unless asked.
     """
     __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def from_occupancy_grid(data: typing.Any, width: typing.Any, height: typing.Any, resolution: typing.Any, origin: typing.Any = (0.0, 0.0, 0.0), lethal_threshold: typing.Any = 100) -> Grid:
+        """
+        Grid from ROS nav_msgs/OccupancyGrid data: int8 row-major from cell (0, 0) at the origin (x right,
+        y up, as the Grid), -1 unknown, 0..100 occupancy. As nav2's static layer: -1 -> UNKNOWN,
+        >= lethal_threshold -> OCCUPIED, else FREE. origin: (x, y) or (x, y, yaw), metres / radians.
+        """
     def __eq__(self, arg0: Grid) -> bool:
         ...
     def __getstate__(self) -> tuple[int, int, float, float, float, float, bytes]:
@@ -108,9 +121,21 @@ class Grid:
         """
         world coordinates (m) of the centre of cell (x, y)
         """
+    def cells_to_world(self, cells: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (N, 2) float64 world coordinates (m) of the centres of (N, 2) cells (x, y); float (continuous) cell
+        coordinates c map to origin + R(yaw) ((c + 0.5) * resolution). Vectorised; a single (x, y) gives (1, 2).
+        """
     def copy(self) -> Grid:
         """
         a deep copy
+        """
+    def costmap(self, robot_radius: typing.Any, inflation_radius: typing.Any = 0.55, cost_scaling_factor: typing.Any = 10.0, unknown_is_free: bool = False) -> Costmap:
+        """
+        nav2 inflation costs of this grid (a new gridnav.Costmap; the grid is not modified).
+        robot_radius (m): cells whose centre is within it of an obstacle cell's centre are inscribed (253);
+        inflation_radius (m), cost_scaling_factor (1/m): cost 252 exp(-factor (d - robot_radius)) out to the
+        inflation radius (nav2 defaults 0.55 m, 10). Unknown cells are inflated around unless unknown_is_free.
         """
     def count(self, state: typing.Any) -> int:
         """
@@ -136,9 +161,18 @@ class Grid:
         """
         sets one cell (modifies this grid in place)
         """
+    def to_occupancy_grid(self) -> dict:
+        """
+        dict of nav_msgs/OccupancyGrid fields: data (int8, width * height, row-major: 0 free, 100 occupied,
+        -1 unknown), width, height, resolution, origin (x, y, yaw). Grid.from_occupancy_grid(**d) == grid.
+        """
     def world_to_cell(self, x: typing.Any, y: typing.Any) -> tuple[int, int]:
         """
         cell (x, y) containing the world point (m); may be out of bounds
+        """
+    def world_to_cells(self, points: typing.Any) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        (N, 2) int64 cells (x, y) containing the (N, 2) world points (m); may be out of bounds (check in_bounds).
         """
     @property
     def cells(self) -> numpy.typing.NDArray[numpy.uint8]:
@@ -195,6 +229,121 @@ class Grid:
         """
         number of columns (x)
         """
+class InflationParams:
+    """
+    Parameters of a costmap (nav2's inflation layer).
+    """
+    def __init__(self) -> None:
+        ...
+    def validate(self) -> Validation:
+        ...
+    @property
+    def cost_scaling_factor(self) -> float:
+        """
+        decay rate, 1/m
+        """
+    @cost_scaling_factor.setter
+    def cost_scaling_factor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_radius_m(self) -> float:
+        """
+        decay radius, metres
+        """
+    @inflation_radius_m.setter
+    def inflation_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def robot_radius_m(self) -> float:
+        """
+        inscribed radius, metres
+        """
+    @robot_radius_m.setter
+    def robot_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def unknown_is_free(self) -> bool:
+        """
+        unknown cells are not inflated around
+        """
+    @unknown_is_free.setter
+    def unknown_is_free(self, arg0: bool) -> None:
+        ...
+class Costmap:
+    """
+    nav2 inflation costs of a Grid (Grid.costmap(...)): 0 free, 1..252 decaying, 253 inscribed, 254 lethal,
+    255 unknown. Planners given a Costmap block lethal and inscribed cells, let unknown cells follow their
+    unknown_is_free, and weight each move by 1 + cost_penalty * c / 252.
+    """
+    def __repr__(self) -> str:
+        ...
+    def cells_to_world(self, cells: typing.Any) -> typing.Any:
+        """
+        as Grid.cells_to_world (the costmap has its grid's geometry)
+        """
+    def cost(self, x: typing.SupportsInt | typing.SupportsIndex, y: typing.SupportsInt | typing.SupportsIndex) -> int:
+        """
+        nav2 cost of cell (x, y)
+        """
+    def distance(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 [y, x]: centre distance (m) to the nearest obstacle cell, the field the costs come from
+        """
+    def in_bounds(self, x: typing.SupportsInt | typing.SupportsIndex, y: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def world_to_cells(self, points: typing.Any) -> typing.Any:
+        """
+        as Grid.world_to_cells
+        """
+    @property
+    def cost_scaling_factor(self) -> float:
+        ...
+    @property
+    def costs(self) -> numpy.typing.NDArray[numpy.uint8]:
+        """
+        read-only uint8 view [y, x] of the nav2 costs (no copy)
+        """
+    @property
+    def grid(self) -> Grid:
+        """
+        the planner view (a Grid): lethal and inscribed cells OCCUPIED, unknown UNKNOWN
+        """
+    @property
+    def height(self) -> int:
+        ...
+    @property
+    def inflation_radius(self) -> float:
+        """
+        metres
+        """
+    @property
+    def origin(self) -> tuple[float, float]:
+        ...
+    @property
+    def origin_yaw(self) -> float:
+        ...
+    @property
+    def params(self) -> InflationParams:
+        ...
+    @property
+    def resolution(self) -> float:
+        """
+        metres per cell
+        """
+    @property
+    def robot_radius(self) -> float:
+        """
+        metres
+        """
+    @property
+    def shape(self) -> tuple[int, int]:
+        ...
+    @property
+    def unknown_is_free(self) -> bool:
+        ...
+    @property
+    def width(self) -> int:
+        ...
 class HeuristicKind:
     """
     Members:
@@ -359,6 +508,14 @@ class SearchParams:
     def beta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def cost_penalty(self) -> float:
+        """
+        costmap planning: move cost = length * (1 + cost_penalty * c / 252) (nav2 Smac 2D)
+        """
+    @cost_penalty.setter
+    def cost_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def max_expansions(self) -> int:
         ...
     @max_expansions.setter
@@ -426,10 +583,14 @@ class PlanResult:
         ...
     def __repr__(self) -> str:
         ...
+    def _set_geometry(self, grid: Grid) -> None:
+        """
+        records the grid's resolution, origin and yaw (planners do; for length_m and path_world)
+        """
     @property
     def cost(self) -> float:
         """
-        sum of move costs, cells
+        sum of move costs, cells (on a costmap: lengths weighted by 1 + cost_penalty * c / 252)
         """
     @property
     def expansions(self) -> int:
@@ -445,6 +606,11 @@ class PlanResult:
     def length(self) -> float:
         """
         path length, cells
+        """
+    @property
+    def length_m(self) -> float:
+        """
+        path length, metres (length * resolution_m)
         """
     @property
     def message(self) -> str:
@@ -463,6 +629,16 @@ class PlanResult:
     def path(self) -> typing.Any:
         """
         (N, 2) array of (x, y) cells, start and goal included (float waypoints for HHO); empty when not found
+        """
+    @property
+    def path_world(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (N, 2) float64 path in world metres (cell centres), from the geometry of the grid planned on
+        """
+    @property
+    def resolution_m(self) -> float:
+        """
+        metres per cell of the grid planned on
         """
     @property
     def status(self) -> Status:
@@ -487,7 +663,11 @@ class PlanResult:
 class AStarPlanner:
     def __init__(self, params: SearchParams) -> None:
         ...
+    @typing.overload
     def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex, penalty_mask: typing.Any = None) -> PlanResult:
+        ...
+    @typing.overload
+    def plan(self, costmap: Costmap, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
         ...
     def set_params(self, arg0: SearchParams) -> Status:
         ...
@@ -611,6 +791,7 @@ class ConcaveLibrary:
         ...
 class ImprovedParams:
     concave: bool
+    exempt_endpoint_pockets: bool
     search: SearchParams
     def __init__(self) -> None:
         ...
@@ -625,7 +806,11 @@ class ImprovedAStarPlanner:
         ...
     def mask(self, arg0: Grid) -> typing.Any:
         ...
+    @typing.overload
     def plan(self, grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
+        ...
+    @typing.overload
+    def plan(self, costmap: Costmap, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex) -> PlanResult:
         ...
     @property
     def last_detect_time_s(self) -> float:
@@ -1145,6 +1330,10 @@ def dynamic_window(v: typing.SupportsFloat | typing.SupportsIndex, w: typing.Sup
     """
 def escaping_energy(e0: typing.SupportsFloat | typing.SupportsIndex, t: typing.SupportsInt | typing.SupportsIndex, iterations: typing.SupportsInt | typing.SupportsIndex, energy_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
     ...
+def inflation_cost(distance_cells: typing.SupportsFloat | typing.SupportsIndex, resolution_m: typing.SupportsFloat | typing.SupportsIndex, params: InflationParams) -> int:
+    """
+    nav2 InflationLayer::computeCost for a centre distance in cells
+    """
 def jump_strength(r5: typing.SupportsFloat | typing.SupportsIndex, jump_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
     ...
 def levy_sigma(beta: typing.SupportsFloat | typing.SupportsIndex = 1.5) -> float:
@@ -1201,12 +1390,20 @@ def select_subgoal(path: typing.Any, x: typing.SupportsFloat | typing.SupportsIn
     """
     (x, y, segment) of the dynamic sub-goal (u rule) on the path for a robot at (x, y)
     """
-def shortcut_path(grid: Grid, path: typing.Annotated[numpy.typing.ArrayLike, numpy.int64], clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown_is_free: bool = False) -> numpy.typing.NDArray[numpy.int64]:
+def shortcut_path(grid: Grid, path: typing.Annotated[numpy.typing.ArrayLike, numpy.int64], clearance: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown_is_free: bool = False, keep_out: Grid = None) -> numpy.typing.NDArray[numpy.int64]:
     """
-    line-of-sight shortcutting of an (N, 2) cell path (include/gridnav/path_smoothing.hpp)
+    line-of-sight shortcutting of an (N, 2) cell path, clearance in cells (include/gridnav/path_smoothing.hpp)
+    """
+def snap_goal(grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex, tolerance_cells: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False, corner_cutting: bool = False) -> typing.Any:
+    """
+    (status, (x, y)): the nearest free cell within tolerance_cells of the goal reachable from the start
     """
 def swept_cells(dx: typing.SupportsInt | typing.SupportsIndex, dy: typing.SupportsInt | typing.SupportsIndex, closed: bool = True) -> numpy.typing.NDArray[numpy.int64]:
     ...
+COST_FREE: int = 0
+COST_INSCRIBED: int = 253
+COST_LETHAL: int = 254
+COST_UNKNOWN: int = 255
 FREE: int = 0
 HAS_OCTOMAP: bool = True
 OCCUPIED: int = 1
