@@ -126,8 +126,9 @@ def write_report(sections: Sequence[Section], out: Path, header: str) -> Path:
 
 
 def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
-    """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``."""
+        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None, scheduler: Any = None) -> Path:
+    """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``. The work
+    items run on ``jobs`` local processes, or on Dask when ``scheduler`` is given (gridnav.runner.run_items)."""
     from . import __version__
 
     out_dir = Path(out)
@@ -145,7 +146,7 @@ def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
     t0 = time.perf_counter()
     items = [(e, e.make_items(quick)) for e in exps]
     work = [(e.run_item, it) for e, its in items for it in its]
-    results = run_items(work, jobs, progress, label="reproduce")
+    results = run_items(work, jobs, progress, label="reproduce", scheduler=scheduler)
     sections, k = [], 0
     for e, its in items:
         sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
