@@ -12,7 +12,7 @@ import sys
 from typing import List, Optional
 
 # Sub-command modules, in the order `gridnav --help` lists them.
-COMMANDS = ["plan", "simulate", "reproduce", "experiment", "bench", "demo"]
+COMMANDS = ["plan", "simulate", "reproduce", "sweep", "experiment", "bench", "demo"]
 
 
 def build_parser() -> argparse.ArgumentParser:
