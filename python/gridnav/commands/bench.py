@@ -6,12 +6,13 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Dict, List
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
 from .. import registry
 from ..maps import load_map, load_scenarios, scenario_map_path
+from ..runner import run_items
 
 #: --planner choices: the registered planners that are optimal on the MovingAI 8-neighbour rule (no corner
 #: cutting, diagonals sqrt(2)), so their cost can be checked against the scenario's optimal length.
@@ -25,20 +26,58 @@ def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | Non
     With `repeat` > 1 every scenario is planned `repeat` times in a row and its time is the median of
     its runs (optimality and expansions come from the first run; they do not change between runs).
     """
+    return bench_movingai([scen_path], planner, limit, repeat)[0]
+
+
+def _check_bench_args(planner: str, repeat: int) -> None:
     if isinstance(repeat, bool) or not isinstance(repeat, int) or repeat < 1:
         raise ValueError(f"repeat must be an integer >= 1, got {repeat!r}")
-    scens = load_scenarios(scen_path)
-    if limit is not None:
-        scens = scens[:limit]
-    grid = load_map(scenario_map_path(scen_path, scens[0] if scens else None))
     if planner not in PLANNERS:
         raise ValueError(f"planner must be one of {', '.join(PLANNERS)}, got {planner!r}")
-    p = registry.make_planner(planner)
+
+
+def bench_movingai(files: Sequence[str], planner: str = "astar", limit: int | None = None, repeat: int = 1,
+                   scheduler: Any = None, chunk: int | None = None, progress: Optional[bool] = None) -> List[Dict]:
+    """:func:`bench_movingai_file` for every file, in order. The work is split into chunks of `chunk`
+    scenarios (default: one chunk per file; 256 scenarios with a scheduler), each carrying its map and
+    scenarios (workers need no shared file system), run in this process or on Dask (`scheduler`, see
+    gridnav.runner) and merged back per file: counts and mismatches (indices within the file) are those of
+    one in-process run, and every time is one query's, measured on the worker that planned it."""
+    _check_bench_args(planner, repeat)
+    if chunk is None:
+        chunk = 256 if scheduler is not None else None
+    elif isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
+        raise ValueError(f"chunk must be an integer >= 1, got {chunk!r}")
+    work, owner = [], []
+    for fi, f in enumerate(files):
+        scens = load_scenarios(f)
+        if limit is not None:
+            scens = scens[:limit]
+        map_path = scenario_map_path(f, scens[0] if scens else None)
+        grid = load_map(map_path)
+        step = chunk or max(1, len(scens))
+        for first in range(0, max(1, len(scens)), step):
+            work.append((_bench_chunk, dict(scenario_file=str(f), map=Path(map_path).name, grid=grid,
+                                            scenarios=scens[first:first + step], first=first, planner=planner,
+                                            repeat=repeat)))
+            owner.append(fi)
+    parts = run_items(work, 1, progress, label="bench", scheduler=scheduler)
+    return [_merge_chunks([p for p, o in zip(parts, owner) if o == fi]) for fi in range(len(files))]
+
+
+def _bench_chunk(job: Dict) -> Dict:
+    """One work item: the job's scenarios on its grid with a fresh planner; per-query times (s)."""
+    grid, scens, repeat = job["grid"], job["scenarios"], job["repeat"]
+    p = registry.make_planner(job["planner"])
+    if job["first"] > 0 and scens:
+        # A first query on a grid pays the planner's per-map preparation; in a one-chunk run only the file's
+        # first query pays it, so a later chunk prepares untimed and its times mean the same.
+        p.plan(grid, scens[0].start, scens[0].goal)
     times: List[float] = []
     expansions = 0
     mismatches = []
     wall0 = time.perf_counter()
-    for i, s in enumerate(scens):
+    for i, s in enumerate(scens, start=job["first"]):
         r = p.plan(grid, s.start, s.goal)
         runs = [r.time_s]
         for _ in range(repeat - 1):
@@ -50,21 +89,31 @@ def bench_movingai_file(scen_path: str, planner: str = "astar", limit: int | Non
             mismatches.append({"index": i, "bucket": s.bucket, "start": s.start, "goal": s.goal,
                                "expected": s.optimal_length, "got": r.cost if r.found else None,
                                "status": r.status.name})
-    wall = time.perf_counter() - wall0
+    return {"scenario_file": job["scenario_file"], "map": job["map"], "planner": job["planner"],
+            "repeat": repeat, "times": times, "expansions": expansions, "mismatches": mismatches,
+            "wall_s": time.perf_counter() - wall0}
+
+
+def _merge_chunks(parts: List[Dict]) -> Dict:
+    """The per-file result from its chunks (in file order): `wall_s` is the sum of the chunks' loop times."""
+    times = [t for p in parts for t in p["times"]]
+    mismatches = [m for p in parts for m in p["mismatches"]]
+    expansions = sum(p["expansions"] for p in parts)
     total = float(np.sum(times)) if times else 0.0
     return {
-        "scenario_file": str(scen_path),
-        "map": Path(scenario_map_path(scen_path, scens[0] if scens else None)).name,
-        "planner": planner,
-        "instances": len(scens),
+        "scenario_file": parts[0]["scenario_file"],
+        "map": parts[0]["map"],
+        "planner": parts[0]["planner"],
+        "instances": len(times),
         "mismatches": len(mismatches),
         "mismatch_examples": mismatches[:5],
         "total_search_s": total,
-        "wall_s": wall,
+        "wall_s": float(sum(p["wall_s"] for p in parts)),
         "median_query_ms": float(np.median(times)) * 1e3 if times else 0.0,
         "expansions": expansions,
         "expansions_per_s": expansions / total if total > 0 else 0.0,
-        "repeat": repeat,
+        "repeat": parts[0]["repeat"],
+        "chunks": len(parts),
     }
 
 
@@ -72,7 +121,14 @@ def _run(args) -> int:
     if args.repeat < 1:
         print(f"gridnav bench: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
         return 2
-    rows = [bench_movingai_file(f, args.planner, args.limit, args.repeat) for f in args.files]
+    from ..runner import SchedulerError, check_scheduler_option, command_error
+
+    try:
+        check_scheduler_option(args.scheduler)
+        rows = bench_movingai(args.files, args.planner, args.limit, args.repeat, scheduler=args.scheduler,
+                              chunk=args.chunk)
+    except (ImportError, SchedulerError) as exc:
+        return command_error("bench", exc)
     if args.json:
         json.dump(rows, sys.stdout, indent=2)
         print()
@@ -87,6 +143,8 @@ def _run(args) -> int:
 
 
 def register(sub) -> None:
+    from ..runner import SCHEDULER_HELP
+
     p = sub.add_parser("bench", help="benchmarks (movingai: optimality and speed on MovingAI scenarios)")
     bsub = p.add_subparsers(dest="suite", metavar="SUITE", required=True)
     m = bsub.add_parser("movingai", help="run every scenario of MovingAI .scen files")
@@ -96,4 +154,7 @@ def register(sub) -> None:
     m.add_argument("--repeat", type=int, default=1,
                    help="plan each scenario N times; its time is the median of the N runs (default 1)")
     m.add_argument("--json", action="store_true", help="machine-readable output")
+    m.add_argument("--scheduler", default=None, metavar="ADDRESS|local:N", help=SCHEDULER_HELP)
+    m.add_argument("--chunk", type=int, default=None, metavar="N",
+                   help="scenarios per work item (default: a whole file; 256 with --scheduler)")
     m.set_defaults(func=_run)
