@@ -348,6 +348,7 @@ def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Pr
     stats = RunStats(backend="dask", workers=threads, items=n)
     sizer = _ChunkSizer(chunk_size, target_task_s)
     token = uuid.uuid4().hex[:8]
+    prefix = "gridnav-" + "".join(c if c.isalnum() else "_" for c in label)  # the dashboard's task group
     inflight: Dict[str, Tuple[Any, int, int]] = {}
     pending = dask_as_completed(loop=client.loop)
     nxt = done = 0
@@ -358,7 +359,7 @@ def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Pr
         fn = work[nxt][0]
         k = sizer.size(fn, ends[nxt] - nxt, n - nxt, threads)
         # An explicit key: no hashing of the items, and unique per run so two runs never share results.
-        fut = client.submit(_run_chunk, work[nxt:nxt + k], key=f"gridnav-{label}-{token}-{nxt}", pure=False)
+        fut = client.submit(_run_chunk, work[nxt:nxt + k], key=f"{prefix}-{token}-{nxt}", pure=False)
         inflight[fut.key] = (fut, nxt, k)
         pending.add(fut)
         nxt += k

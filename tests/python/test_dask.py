@@ -150,6 +150,14 @@ def test_chunks_never_mix_functions_and_keep_order(address):
     assert 3 <= stats.tasks <= len(work)
 
 
+def test_progress_bar_counts_dask_items(address, capsys):
+    assert run_items([(abs, -i) for i in range(40)], 1, progress=True, label="demo", scheduler=address,
+                     chunk_size=7) == list(range(40))
+    err = capsys.readouterr().err
+    assert "demo [" in err and err.rstrip().splitlines()[-1].split("]")[1].split()[0] == "40/40"
+    assert "7/40" in err  # it moved per task, not only at the end
+
+
 def test_item_error_reaches_the_caller(address):
     with pytest.raises(ValueError, match="invalid literal"):
         run_items([(int, "1"), (int, "x"), (int, "3")], 1, progress=False, scheduler=address)
