@@ -297,10 +297,12 @@ def _check_workers(client: Any, spec: SchedulerSpec) -> None:
 
 class _ChunkSizer:
     """Chunk sizes for the Dask back end. A chunk holds items of one function; its size is target_task_s over
-    that function's measured time per item (1 item until measured; at most 32x the previous chunk, in case the
-    first measurement was a fast outlier), capped by the guided-scheduling bound remaining / (2 x threads) so
-    the last chunks are small and the workers end together, but never below tail_task_s of work (tiny tail
-    tasks would cost more in round trips than they save in balance)."""
+    that function's measured time per item (at most 32x the previous chunk, in case the first measurement was
+    a fast outlier), capped by the guided self-scheduling bound remaining / threads so the last chunks are
+    small and the workers end together, but never below tail_task_s of work (tiny tail tasks would cost more
+    in round trips than they save in balance). Until a first measurement comes back the chunks double
+    (1, 2, 4, ... items, within the guided bound): the workers then have work queued while the first results
+    travel back, instead of idling for a round trip on single-item probes."""
 
     def __init__(self, fixed: Optional[int], target_task_s: float, tail_task_s: float = 0.1):
         self.fixed, self.target, self.tail = fixed, target_task_s, min(tail_task_s, target_task_s)
@@ -316,12 +318,12 @@ class _ChunkSizer:
         if self.fixed is not None:
             return max(1, min(self.fixed, remaining_fn))
         t = self.per_item.get(fn)
+        guided = math.ceil(remaining / max(threads, 1))
         if t is None:
-            k = 1
+            k = min(guided, 2 * self.last[fn]) if fn in self.last else 1
         else:
             t = max(t, 1e-9)
             want = min(max(1, int(self.target / t)), 32 * self.last.get(fn, 1))
-            guided = math.ceil(remaining / (2 * max(threads, 1)))
             k = min(want, max(guided, int(self.tail / t)))
         k = max(1, min(k, remaining_fn))
         self.last[fn] = k

@@ -415,7 +415,7 @@ def plot_heatmap(res: SweepResult, p: str, q: str, params: Mapping[str, Sequence
             ax.set_title(f"{label}\n{d} % obstacles", fontsize=8)
             fig.colorbar(im, ax=ax, fraction=0.046, pad=0.04)
     n_maps = len({r["map"] for r in res.rows})
-    note = f"mean over {n_maps} maps" + (f" and over {', '.join(others)}" if others else "")
+    note = f"mean over {n_maps} map{'' if n_maps == 1 else 's'}" + (f" and over {', '.join(others)}" if others else "")
     fig.suptitle(f"gridnav sweep {res.kind.replace('_', '-')}: {p} x {q} ({note})", fontsize=9)
     fig.tight_layout()
     path = out_dir / f"heatmap_{p}_{q}.png"
