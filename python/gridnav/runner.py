@@ -74,14 +74,14 @@ class SchedulerError(RuntimeError):
 class SchedulerSpec:
     """A parsed ``--scheduler`` value."""
 
-    kind: str              #: "local" (start a LocalCluster), "address" (connect) or "file" (scheduler file)
+    kind: str              #: "local" (start a LocalCluster), "address" (connect), "file" (scheduler file), "client"
     target: str = ""       #: the address or the scheduler-file path
     n_workers: int = 0     #: worker processes of a "local" cluster
 
     def describe(self) -> str:
-        return f"a local Dask cluster of {self.n_workers} workers" if self.kind == "local" else \
-            f"the Dask scheduler at {self.target}" if self.kind == "address" else \
-            f"the Dask scheduler of {self.target}"
+        return {"local": f"a local Dask cluster of {self.n_workers} workers",
+                "address": f"the Dask scheduler at {self.target}",
+                "file": f"the Dask scheduler of {self.target}"}.get(self.kind, f"the Dask client {self.target}")
 
 
 def parse_scheduler(spec: str) -> SchedulerSpec:
@@ -234,6 +234,7 @@ class dask_client:  # noqa: N801 - used as a context manager, like open()
                 raise TypeError(f"scheduler must be None, a str or a distributed.Client, got "
                                 f"{type(self._given).__name__}")
             self._client = self._given
+            _check_workers(self._client, SchedulerSpec("client", target=str(self._given)))
         else:
             self._owned = True
             self._client = self._connect(distributed, self._spec)

@@ -206,6 +206,16 @@ def test_scheduler_values_are_checked(tmp_path):
         run_items([(abs, 1)], 1, scheduler=8786)
 
 
+def test_workers_with_another_gridnav_are_refused(address, monkeypatch):
+    import gridnav
+
+    monkeypatch.setattr(gridnav, "__version__", "0.0.0-client")
+    with pytest.raises(SchedulerError, match="another gridnav version"):
+        run_items([(abs, -1)], 1, scheduler=address)
+    with distributed.Client(address, set_as_default=False) as client, pytest.raises(SchedulerError):
+        run_items([(abs, -1)], 1, scheduler=client)  # a Client given by the caller is checked too
+
+
 def test_unreachable_scheduler_is_a_clear_error():
     with pytest.raises(SchedulerError, match="cannot reach the Dask scheduler at tcp://127.0.0.1:1"):
         with dask_client("tcp://127.0.0.1:1", connect_timeout_s=1.0):
