@@ -191,6 +191,7 @@ def run_items_with_stats(work: Work, jobs: int, progress: Optional[bool] = None,
             return results, stats
     bar = Progress(len(work), label, progress)
     results: List[Any] = [None] * len(work)
+    jobs = min(jobs, max(1, len(work)))  # no pool of idle processes for one item
     stats = RunStats(backend="in-process" if jobs <= 1 else "process-pool", workers=jobs, items=len(work),
                      tasks=len(work))
     t0 = time.perf_counter()

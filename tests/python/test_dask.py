@@ -62,7 +62,7 @@ def test_reproduce_on_cluster_equals_local(address, tmp_path, capsys):
 
 def ia_sweep_args(out, *extra):
     return ["sweep", "improved-astar", "--beta", "0.25,1.0", "--sigma", "5,20", "--maps", "6", "--density",
-            "10,20", "--out", str(out), *extra]
+            "10,20", "--out", str(out), *(extra or ["--jobs", "1"])]
 
 
 def test_sweep_on_cluster_equals_local(address, tmp_path, capsys):
@@ -105,7 +105,7 @@ def test_sweep_matches_the_reproduce_experiment():
 
 def test_dwa_sweep_on_cluster_equals_local(address, tmp_path, capsys):
     args = ["sweep", "dwa", "--k1", "0.05,0.2", "--k4", "0.1,0.3", "--maps", "1", "--density", "10"]
-    assert main(args + ["--out", str(tmp_path / "l")]) == 0
+    assert main(args + ["--out", str(tmp_path / "l"), "--jobs", "1"]) == 0
     assert main(args + ["--out", str(tmp_path / "d"), "--scheduler", address]) == 0
     rows = read_csv(tmp_path / "l" / "sweep.csv", timing)
     assert len(rows) == 4 and rows == read_csv(tmp_path / "d" / "sweep.csv", timing)

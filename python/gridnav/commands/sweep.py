@@ -4,6 +4,7 @@ locally or on a Dask cluster (--scheduler)."""
 from __future__ import annotations
 
 import argparse
+import os
 from typing import List
 
 
@@ -41,7 +42,8 @@ def _run(args) -> int:
     extra = dict(method=args.method, obstacles=args.obstacles) if kind == "dwa" else {}
     try:
         check_scheduler_option(args.scheduler, args.jobs)
-        res = run_sweep(kind, params, maps=maps, densities=args.density, out=args.out, jobs=args.jobs or 1,
+        jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1)
+        res = run_sweep(kind, params, maps=maps, densities=args.density, out=args.out, jobs=jobs,
                         scheduler=args.scheduler, chunk_size=args.chunk_size, **extra)
     except (ImportError, SchedulerError) as exc:
         return command_error("sweep", exc)
@@ -63,7 +65,8 @@ def _common(p: argparse.ArgumentParser, default_density: str) -> None:
     p.add_argument("--density", type=_int_list, default=_int_list(default_density), metavar="D[,D...]",
                    help=f"obstacle densities, integer percent (default {default_density})")
     p.add_argument("--out", default="sweep", help="output folder (default: sweep)")
-    p.add_argument("--jobs", type=int, default=None, help="local worker processes (default 1 = in-process)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="local worker processes (default: all cores; 1 = in-process)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS|local:N", help=SCHEDULER_HELP)
     p.add_argument("--chunk-size", type=int, default=None, metavar="K",
                    help="work items per Dask task (default: sized from measured item times, ~0.5 s a task)")
