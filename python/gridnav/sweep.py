@@ -91,7 +91,7 @@ def rerun_command(kind: str, item: Mapping[str, Any]) -> str:
     parts = ["gridnav", "sweep", sub]
     for p in _params_of(kind):
         if p in item:
-            parts += [f"--{p.replace('_', '-')}", _fmt_value(item[p])]
+            parts += [f"--{p.replace('_', '-')}", repr(float(item[p]))]  # repr: round-trips exactly
     if kind == "dwa":
         parts += ["--method", item["method"], "--obstacles", str(item["obstacles"])]
     parts += ["--density", str(item["density"]), "--map", str(item["map"]), "--out", "rerun"]

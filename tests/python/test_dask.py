@@ -91,6 +91,16 @@ def test_sweep_row_reruns_alone(tmp_path, capsys, monkeypatch):
     assert again == [row]
 
 
+def test_rerun_command_keeps_every_digit():
+    item = {"beta": 0.1234567891234, "sigma": 10.0, "density": 20, "map": 4}
+    cmd = sweep.rerun_command("improved_astar", item).split()
+    assert float(cmd[cmd.index("--beta") + 1]) == item["beta"]
+    dwa = {"k1": 1e-7, "k3": 0.2, "k4": 0.1, "k2_min": 0.2, "k2_max": 0.3, "method": "optimized-dwa",
+           "obstacles": 3, "density": 30, "map": 2}
+    cmd = sweep.rerun_command("dwa", dwa).split()
+    assert float(cmd[cmd.index("--k1") + 1]) == 1e-7 and "--k2-max" in cmd and cmd[cmd.index("--obstacles") + 1] == "3"
+
+
 def test_sweep_matches_the_reproduce_experiment():
     """Map j of the sweep is random map seed j of the report's improved-A* experiment (same planner, same map)."""
     from gridnav.experiments import improved_astar as ia
@@ -103,7 +113,7 @@ def test_sweep_matches_the_reproduce_experiment():
     assert row["classic_expansions"] == ref["classic"]["expansions"]
 
 
-def test_dwa_sweep_on_cluster_equals_local(address, tmp_path, capsys):
+def test_dwa_sweep_on_cluster_equals_local(address, tmp_path, capsys, monkeypatch):
     args = ["sweep", "dwa", "--k1", "0.05,0.2", "--k4", "0.1,0.3", "--maps", "1", "--density", "10"]
     assert main(args + ["--out", str(tmp_path / "l"), "--jobs", "1"]) == 0
     assert main(args + ["--out", str(tmp_path / "d"), "--scheduler", address]) == 0
@@ -111,6 +121,9 @@ def test_dwa_sweep_on_cluster_equals_local(address, tmp_path, capsys):
     assert len(rows) == 4 and rows == read_csv(tmp_path / "d" / "sweep.csv", timing)
     assert len({(r["length_m"], r["turns"]) for r in rows}) > 1  # the weights reached the simulator
     assert (tmp_path / "d" / "heatmap_k1_k4.png").exists()
+    monkeypatch.chdir(tmp_path)
+    assert main(rows[3]["rerun"].split()[1:]) == 0
+    assert read_csv(tmp_path / "rerun" / "sweep.csv", timing) == [rows[3]]
 
 
 def _kill_once(job):
