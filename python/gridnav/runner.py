@@ -333,9 +333,8 @@ class _ChunkSizer:
 
 
 def _threads(client: Any) -> int:
-    """Worker threads known to the client (its cached view of the scheduler: no round trip); at least 1."""
-    workers = client.scheduler_info().get("workers", {})
-    return max(1, sum(int(w.get("nthreads", 1)) for w in workers.values()))
+    """Worker threads connected to the scheduler now (one round trip); at least 1."""
+    return max(1, sum(client.nthreads().values()))
 
 
 def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Progress, label: str,
@@ -355,8 +354,8 @@ def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Pr
     prefix = "gridnav-" + "".join(c if c.isalnum() else "_" for c in label)  # the dashboard's task group
     inflight: Dict[str, Tuple[Any, int, int]] = {}
     pending = dask_as_completed(loop=client.loop)
-    nxt = done = 0
-    t0 = time.perf_counter()
+    nxt = 0
+    t0 = counted = time.perf_counter()
 
     def submit() -> None:
         nonlocal nxt
@@ -380,9 +379,8 @@ def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Pr
             stats.item_s += seconds
             sizer.observe(work[start][0], k, seconds)
             bar.update(k)
-            done += 1
-            if done % 16 == 0:  # workers may have joined (adaptive clusters) or left
-                threads = _threads(client)
+            if time.perf_counter() - counted > 1.0:  # workers may have joined (adaptive clusters, late jobs)
+                threads, counted = _threads(client), time.perf_counter()
                 stats.workers = max(stats.workers, threads)
             while nxt < n and len(inflight) < 2 * threads + 1:
                 submit()
