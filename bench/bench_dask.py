@@ -54,25 +54,36 @@ def main() -> int:
     ref, ref_stats = run_items_with_stats(work, 1, progress=False)
     print(f"{len(work)} items; in-process: {ref_stats.wall_s:.2f} s wall, items {ref_stats.item_s:.2f} s "
           f"({1e3 * ref_stats.item_s / len(work):.3f} ms per item)")
-    res, cores = {}, {}
-    for n in (1, 2):
-        with dask_client(f"local:{n}") as (client, startup_s):
+    res, cores, pairs, cpu_over = {}, {}, [], {}
+    # Both clusters stay up and the runs alternate (1, 2, 1, 2, ...), so each 1-vs-2 pair sees about the same
+    # machine load; the speed-up is the median of the pairs' ratios.
+    with dask_client("local:1") as (c1, s1), dask_client("local:2") as (c2, s2):
+        clients = {1: c1, 2: c2}
+        for n, client in clients.items():
             run_items_with_stats(work[:100], 1, progress=False, scheduler=client)  # imports on the workers
             trips = []
             for _ in range(20):  # the fixed cost of a run: one 1-item task there and back
                 _, st = run_items_with_stats(work[:1], 1, progress=False, scheduler=client)
                 trips.append(st.wall_s - st.item_s)
-            runs = []
-            for _ in range(args.repeats):
-                cpu0 = sum(client.run(time.process_time).values())
+            res[n] = ([], s1 if n == 1 else s2, statistics.median(trips))
+        for _ in range(args.repeats):
+            walls = {}
+            for n, client in clients.items():
+                cpu0, me0 = sum(client.run(time.process_time).values()), time.process_time()
                 rows, st = run_items_with_stats(work, 1, progress=False, scheduler=client)
-                cores.setdefault(n, []).append((sum(client.run(time.process_time).values()) - cpu0) / st.wall_s)
+                me1, wcpu = time.process_time(), sum(client.run(time.process_time).values()) - cpu0
+                cores.setdefault(n, []).append(wcpu / st.wall_s)
+                # CPU seconds of the worker processes and of this process (the client and the LocalClusters'
+                # schedulers) beyond the items' own CPU time (their threads', measured on the workers): the
+                # engine's cost, whatever share of the cores the run was given
+                cpu_over.setdefault(n, []).append((wcpu + (me1 - me0) - st.item_cpu_s) / st.item_cpu_s)
                 if strip(rows) != strip(ref):
                     raise SystemExit(f"{n} worker(s): the rows differ from the in-process run")
-                runs.append(st)
+                res[n][0].append(st)
+                walls[n] = st.wall_s
                 print(f"{n} worker(s): {st.wall_s:.2f} s wall, items {st.item_s:.2f} s, {st.tasks} tasks, "
                       f"overhead {100 * st.overhead_fraction:.2f} %, cores obtained {cores[n][-1]:.2f}")
-        res[n] = (runs, startup_s, statistics.median(trips))
+            pairs.append(walls[1] / walls[2])
     load1 = os.getloadavg()
 
     def med(n, f):
@@ -83,7 +94,7 @@ def main() -> int:
     over = {n: med(n, lambda s: (s.wall_s * s.workers - s.item_s) / s.items) for n in (1, 2)}
     frac = {n: med(n, lambda s: s.overhead_fraction) for n in (1, 2)}
     tasks = {n: med(n, lambda s: s.tasks) for n in (1, 2)}
-    speedup = w1 / w2
+    speedup = statistics.median(pairs)
     print(f"speed-up 2 vs 1 workers: {speedup:.2f}x; overhead per item: 1 worker {1e3 * over[1]:.3f} ms "
           f"({100 * frac[1]:.2f} % of an item), 2 workers {1e3 * over[2]:.3f} ms ({100 * frac[2]:.2f} %)")
     body = f"""Written by `.venv/bin/python bench/bench_dask.py --maps {args.maps} --repeats {args.repeats}` (gridnav
@@ -93,7 +104,8 @@ cores; load average {load0[0]:.2f} before, {load1[0]:.2f} after{_busy(load0, loa
 Work: `gridnav sweep improved-astar --beta 0.25,0.5,1.0 --sigma 5,10,20 --density 10,20 --maps {args.maps}`,
 {len(work)} items (one improved-A* and one classic-A* query on a fresh random 35 x 35 map each), on a
 `distributed.LocalCluster` of 1 and of 2 single-threaded worker processes (`gridnav.runner`, adaptive
-chunks of ~0.5 s). Median of {args.repeats} runs; cluster start-up and a warm-up run excluded. Every Dask run
+chunks of ~0.5 s). Median of {args.repeats} runs, alternating 1 and 2 workers (speed-up = median of the {args.repeats} paired
+ratios: {", ".join(f"{p:.2f}" for p in pairs)}); cluster start-up and a warm-up run excluded. Every Dask run
 returned exactly the in-process rows (all columns but the `_ms` timings).
 
 | | in-process | Dask, 1 worker | Dask, 2 workers |
@@ -104,6 +116,7 @@ returned exactly the in-process rows (all columns but the `_ms` timings).
 | cores obtained (workers' CPU time / wall) | - | {statistics.median(cores[1]):.2f} | {statistics.median(cores[2]):.2f} |
 | overhead per item (ms) | - | {1e3 * over[1]:.4f} | {1e3 * over[2]:.4f} |
 | overhead / item run time | - | {100 * frac[1]:.2f} % | {100 * frac[2]:.2f} % |
+| engine CPU time / items' CPU time | - | {100 * statistics.median(cpu_over[1]):.2f} % | {100 * statistics.median(cpu_over[2]):.2f} % |
 | round trip of a 1-item run (ms) | - | {1e3 * res[1][2]:.1f} | {1e3 * res[2][2]:.1f} |
 | cluster start-up (s) | - | {res[1][1]:.2f} | {res[2][1]:.2f} |
 
@@ -112,7 +125,10 @@ Speed-up of 2 workers over 1: **{speedup:.2f}x** (issue 14 asks >= 1.8x); the wo
 (at most 2 on an otherwise idle 2-core machine; less when other processes share the cores). Overhead per item = (wall x workers -
 sum of the items' run times measured on the workers) / items: with 1 worker the engine's own cost
 (submission, scheduling, serialisation, result transfer), with 2 also the workers' idle time at the end
-(issue 14 asks <= 2 % of an item's run time). The round trip of a 1-item run (submit, schedule, run,
+(issue 14 asks <= 2 % of an item's run time). The engine CPU time is the CPU time of the worker processes
+and of the client process (which also runs the LocalClusters' schedulers) minus the items' own CPU time:
+the engine's cost whatever share of the cores the run was given (on a busy machine the wall-clock rows
+mostly measure the other processes). The round trip of a 1-item run (submit, schedule, run,
 return) is paid once per run, not per item; it is the part of the overhead that grows with the machine's
 load, since every hop waits for a free core.
 """

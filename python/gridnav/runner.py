@@ -29,7 +29,8 @@ import time
 import uuid
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from types import MappingProxyType
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
 
 #: What to install for the Dask back end (the message of every "Dask is missing" error).
 DASK_INSTALL_HINT = 'pip install "gridnav[dask]"  (or: pip install "dask[distributed]")'
@@ -40,6 +41,17 @@ SCHEDULER_HELP = ("run on Dask: 'local:N' starts a LocalCluster of N worker proc
                   "Needs " + DASK_INSTALL_HINT)
 
 Work = Sequence[Tuple[Callable[[Any], Any], Any]]
+
+#: Dask settings of the clusters started here (local:N); recommended for any cluster that runs gridnav. By
+#: default every Dask worker samples its task thread's stack every 10 ms (the dashboard's profiler) and every
+#: Dask process wakes 50 times a second to check its event loop. Measured on this 2-core machine (busy), the
+#: worker's CPU time beyond its items' fell from 7-15 % to 4-8 % of theirs without them, and an idle Dask
+#: process from ~3 % to ~1 % of a core. Nothing gridnav needs uses them.
+LEAN_DASK_CONFIG: Mapping[str, Any] = MappingProxyType({
+    "distributed.worker.profile.enabled": False,
+    "distributed.admin.tick.interval": "500ms",
+    "distributed.admin.system-monitor.interval": "2s",
+})
 
 
 class Progress:
@@ -128,6 +140,7 @@ class RunStats:
     tasks: int = 0             #: tasks submitted (Dask chunks; one per item elsewhere)
     wall_s: float = 0.0        #: wall-clock time of the run (cluster start-up excluded)
     item_s: float = 0.0        #: sum of the items' run times, each measured where it ran
+    item_cpu_s: float = 0.0    #: sum of the items' CPU times (their thread's), each measured where it ran
     startup_s: float = 0.0     #: starting or connecting to the cluster
 
     @property
@@ -137,20 +150,22 @@ class RunStats:
         return (self.wall_s * self.workers - self.item_s) / self.item_s if self.item_s > 0 else float("nan")
 
 
-def _timed(fn: Callable[[Any], Any], item: Any) -> Tuple[Any, float]:
-    t0 = time.perf_counter()
+def _timed(fn: Callable[[Any], Any], item: Any) -> Tuple[Any, float, float]:
+    """fn(item), its wall time and its CPU time (this thread's: a Dask worker's other threads are not counted)."""
+    t0, c0 = time.perf_counter(), time.thread_time()
     out = fn(item)
-    return out, time.perf_counter() - t0
+    return out, time.perf_counter() - t0, time.thread_time() - c0
 
 
-def _run_chunk(chunk: Sequence[Tuple[Callable[[Any], Any], Any]]) -> Tuple[List[Any], float]:
-    """One Dask task: runs its items in order on the worker; returns their results and total run time."""
-    results, total = [], 0.0
+def _run_chunk(chunk: Sequence[Tuple[Callable[[Any], Any], Any]]) -> Tuple[List[Any], float, float]:
+    """One Dask task: runs its items in order on the worker; returns their results, total wall and CPU time."""
+    results, total, cpu = [], 0.0, 0.0
     for fn, item in chunk:
-        out, dt = _timed(fn, item)
+        out, dt, dc = _timed(fn, item)
         results.append(out)
         total += dt
-    return results, total
+        cpu += dc
+    return results, total, cpu
 
 
 def run_items(work: Work, jobs: int, progress: Optional[bool] = None, label: str = "work",
@@ -198,15 +213,17 @@ def run_items_with_stats(work: Work, jobs: int, progress: Optional[bool] = None,
     try:
         if jobs <= 1:
             for i, (fn, item) in enumerate(work):
-                results[i], dt = _timed(fn, item)
+                results[i], dt, dc = _timed(fn, item)
                 stats.item_s += dt
+                stats.item_cpu_s += dc
                 bar.update()
         else:
             with ProcessPoolExecutor(max_workers=jobs) as ex:
                 futs = {ex.submit(_timed, fn, item): i for i, (fn, item) in enumerate(work)}
                 for f in as_completed(futs):
-                    results[futs[f]], dt = f.result()
+                    results[futs[f]], dt, dc = f.result()
                     stats.item_s += dt
+                    stats.item_cpu_s += dc
                     bar.update()
     finally:
         bar.close()
@@ -250,12 +267,17 @@ class dask_client:  # noqa: N801 - used as a context manager, like open()
         if spec.kind == "local":
             import logging
 
+            import dask
+
             # Single-threaded worker processes (the items hold the GIL between planner calls); random scheduler
-            # and dashboard ports on localhost, so several runs on one machine never collide on 8786/8787.
-            self._cluster = distributed.LocalCluster(
-                n_workers=spec.n_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
-                scheduler_port=0, dashboard_address="127.0.0.1:0", silence_logs=logging.WARNING)
-            return distributed.Client(self._cluster, set_as_default=False)
+            # and dashboard ports on localhost, so several runs on one machine never collide on 8786/8787. The
+            # settings are read when the scheduler, the nannies (which pass them to their workers) and the
+            # client are made.
+            with dask.config.set(dict(LEAN_DASK_CONFIG)):
+                self._cluster = distributed.LocalCluster(
+                    n_workers=spec.n_workers, threads_per_worker=1, processes=True, host="127.0.0.1",
+                    scheduler_port=0, dashboard_address="127.0.0.1:0", silence_logs=logging.WARNING)
+                return distributed.Client(self._cluster, set_as_default=False)
         try:
             if spec.kind == "file":
                 return distributed.Client(scheduler_file=spec.target, timeout=self._timeout,
@@ -373,10 +395,11 @@ def _run_dask(work: List[Tuple[Callable[[Any], Any], Any]], client: Any, bar: Pr
             submit()
         for fut in pending:
             _, start, k = inflight.pop(fut.key)
-            chunk_results, seconds = fut.result()  # an item's exception is raised here, with its traceback
+            chunk_results, seconds, cpu = fut.result()  # an item's exception is raised here, with its traceback
             fut.release()
             results[start:start + k] = chunk_results
             stats.item_s += seconds
+            stats.item_cpu_s += cpu
             sizer.observe(work[start][0], k, seconds)
             bar.update(k)
             if time.perf_counter() - counted > 1.0:  # workers may have joined (adaptive clusters, late jobs)
