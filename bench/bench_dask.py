@@ -146,9 +146,16 @@ def _dask_version() -> str:
 
 def _busy(load0, load1) -> str:
     cores = os.cpu_count() or 1
-    if max(load0[0], load1[0]) > 1.2 * cores:
-        return f"; the machine was BUSY (load above {cores} cores): re-run on a quiet machine for the real ratio"
-    return ""
+    if max(load0[0], load1[0]) <= 1.2 * cores:
+        return ""
+    note = f"; the machine was BUSY (load above {cores} cores): re-run on a quiet machine for the real ratio"
+    try:  # Linux autogroups: CPU time is shared fairly between sessions, whatever the number of processes
+        if Path("/proc/sys/kernel/sched_autogroup_enabled").read_text().strip() == "1":
+            note += (". The kernel shares the cores between login sessions (sched_autogroup), so this run got "
+                     "about the same CPU time with 2 workers as with 1 (row 'cores obtained')")
+    except OSError:
+        pass
+    return note
 
 
 if __name__ == "__main__":
