@@ -37,13 +37,15 @@ from .runner import run_items
 # The two sweeps: their parameters and defaults
 # ---------------------------------------------------------------------------------------------------
 
-#: improved-A* sweep: CLI parameter -> (ImprovedAStar keyword, default = the paper's value).
-IMPROVED_PARAMS: Mapping[str, Tuple[str, float]] = MappingProxyType(
-    {"beta": ("beta", 0.5), "sigma": ("concave_penalty", 10.0)})
-#: DWA sweep: CLI parameter -> (DWAConfig field, default = DWAConfig()'s value).
-DWA_PARAMS: Mapping[str, Tuple[str, float]] = MappingProxyType({
-    "k1": ("heading_weight", 0.05), "k2": ("clearance_weight", 0.2), "k3": ("velocity_weight", 0.2),
-    "k4": ("path_weight", 0.1), "k2_min": ("k2_min", 0.2), "k2_max": ("k2_max", 0.3)})
+#: improved-A* sweep: CLI parameter -> ImprovedAStar keyword.
+IMPROVED_PARAMS: Mapping[str, str] = MappingProxyType({"beta": "beta", "sigma": "concave_penalty"})
+#: DWA sweep: CLI parameter -> DWAConfig field.
+DWA_PARAMS: Mapping[str, str] = MappingProxyType({
+    "k1": "heading_weight", "k2": "clearance_weight", "k3": "velocity_weight", "k4": "path_weight",
+    "k2_min": "k2_min", "k2_max": "k2_max"})
+#: The registry planners the improved-A* sweep can run: gridnav's improved A* (the start's and goal's pockets
+#: exempt from sigma) and the paper's rule as written (the report's improved-A* rows).
+IMPROVED_PLANNERS = ("improved-astar", "improved-astar-paper")
 #: Parameters each DWA method reads (the optimised DWA adapts k2 within [k2_min, k2_max]; plain DWA has a
 #: constant k2 and no path-distance term k4).
 DWA_METHOD_PARAMS: Mapping[str, Tuple[str, ...]] = MappingProxyType({
@@ -53,8 +55,23 @@ KINDS = ("improved_astar", "dwa")
 DEFAULT_DENSITIES = MappingProxyType({"improved_astar": (10, 20), "dwa": (10, 30)})
 
 
-def _params_of(kind: str) -> Mapping[str, Tuple[str, float]]:
+def _params_of(kind: str) -> Mapping[str, str]:
     return IMPROVED_PARAMS if kind == "improved_astar" else DWA_PARAMS
+
+
+def defaults(kind: str) -> Dict[str, float]:
+    """Each parameter's value when it is not swept: the ImprovedAStar / DWAConfig default (one source)."""
+    if kind == "improved_astar":
+        import inspect
+
+        from .improved import ImprovedAStar
+
+        sig = inspect.signature(ImprovedAStar.__init__).parameters
+        return {p: float(sig[kw].default) for p, kw in IMPROVED_PARAMS.items()}
+    from .dwa import DWAConfig
+
+    cfg = DWAConfig()
+    return {p: float(getattr(cfg, f)) for p, f in DWA_PARAMS.items()}
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -65,20 +82,19 @@ def _params_of(kind: str) -> Mapping[str, Tuple[str, float]]:
 def dwa_map(density_pct: int, index: int):
     """Map `index` of the optimised-DWA density sweep at `density_pct` % obstacles: (grid, map_seed, draws).
 
-    The only place the DWA sweep touches the map generator (the first Bernoulli map with a start-goal path
-    in the seed block of (density, index), as in ``gridnav reproduce``'s density table)."""
-    from .reproduce import density_map
+    The only place the DWA sweep touches the map generator: ``gridnav.experiments.density_maps`` (the report's
+    density maps: the first i.i.d. map with a start-goal path in the seed block of (density, index))."""
+    from .experiments.density_maps import density_map
 
-    return density_map(density_pct / 100.0, index)
+    return tuple(density_map(density_pct / 100.0, index))
 
 
 def _dwa_endpoints() -> Tuple[Tuple[float, float, float], Tuple[float, float]]:
-    """Start pose (x, y, heading towards the goal) and goal (x, y), metres, of the density maps (1 m cells)."""
-    from .reproduce import GOAL_CELL, START_CELL
+    """Start pose (x, y, heading towards the goal) and goal (x, y), metres, of the density maps."""
+    from .experiments.common import cell_centre_m
+    from .experiments.density_maps import GOAL_CELL, RESOLUTION_M, start_pose
 
-    sx, sy = START_CELL[0] + 0.5, START_CELL[1] + 0.5
-    gx, gy = GOAL_CELL[0] + 0.5, GOAL_CELL[1] + 0.5
-    return (sx, sy, math.atan2(gy - sy, gx - sx)), (gx, gy)
+    return start_pose(), cell_centre_m(GOAL_CELL, RESOLUTION_M)
 
 
 def _fmt_value(v: float) -> str:
@@ -94,6 +110,8 @@ def rerun_command(kind: str, item: Mapping[str, Any]) -> str:
             parts += [f"--{p.replace('_', '-')}", repr(float(item[p]))]  # repr: round-trips exactly
     if kind == "dwa":
         parts += ["--method", item["method"], "--obstacles", str(item["obstacles"])]
+    else:
+        parts += ["--planner", item.get("planner", IMPROVED_PLANNERS[0])]
     parts += ["--density", str(item["density"]), "--map", str(item["map"]), "--out", "rerun"]
     return " ".join(parts)
 
@@ -108,14 +126,16 @@ def improved_astar_row(item: Mapping[str, Any]) -> Dict[str, Any]:
     except RuntimeError as exc:  # no connected map at this density: the argument's fault, say so
         raise ValueError(f"density {item['density']} %: {exc}") from None
     grid = _core.Grid(occ)
-    imp = registry.make_planner("improved-astar", beta=item["beta"], concave_penalty=item["sigma"])
+    planner = item.get("planner", IMPROVED_PLANNERS[0])
+    imp = registry.make_planner(planner, beta=item["beta"], concave_penalty=item["sigma"])
     r = imp.plan(grid, START, GOAL)
     c = registry.make_planner("astar", heuristic="euclidean").plan(grid, START, GOAL)
 
     def ratio(a: float, b: float) -> float:
         return a / b if b else float("nan")
 
-    return {"beta": item["beta"], "sigma": item["sigma"], "density": item["density"], "map": item["map"],
+    return {"beta": item["beta"], "sigma": item["sigma"], "planner": planner, "density": item["density"],
+            "map": item["map"],
             "map_seed": item["map"], "draws": draws, "found": bool(r.found), "length": r.length,
             "expansions": int(r.expansions), "turning_angle_deg": r.turning_angle_deg, "turns": int(r.turns),
             "path_nodes": int(r.nodes), "classic_length": c.length, "classic_expansions": int(c.expansions),
@@ -130,13 +150,14 @@ def improved_astar_row(item: Mapping[str, Any]) -> Dict[str, Any]:
 def dwa_row(item: Mapping[str, Any]) -> Dict[str, Any]:
     """One DWA sweep item: gridnav.simulate with the item's weights on density map `map`."""
     from .dwa import DWAConfig
+    from .experiments.density_maps import TIME_LIMIT_S
     from .simulate import simulate
 
     grid, map_seed, draws = dwa_map(item["density"], item["map"])
     start, goal = _dwa_endpoints()
-    cfg = DWAConfig(**{DWA_PARAMS[p][0]: item[p] for p in DWA_PARAMS if p in item})
+    cfg = DWAConfig(**{DWA_PARAMS[p]: item[p] for p in DWA_PARAMS if p in item})
     r = simulate(grid, start, goal, method=item["method"], obstacles=item["obstacles"] or None, seed=item["map"],
-                 config=cfg, record_obstacles=False)
+                 config=cfg, max_time_s=TIME_LIMIT_S, record_obstacles=False)
     row = {p: item[p] for p in DWA_PARAMS if p in item}
     row.update({"method": item["method"], "obstacles": item["obstacles"], "density": item["density"],
                 "map": item["map"], "map_seed": map_seed, "draws": draws, "success": bool(r.success),
@@ -153,7 +174,8 @@ def _combos(params: Mapping[str, Sequence[float]]) -> List[Dict[str, float]]:
 
 
 def make_items(kind: str, params: Mapping[str, Sequence[float]], maps: Sequence[int], densities: Sequence[int],
-               method: str = "optimized-dwa", obstacles: int = 0) -> List[Dict[str, Any]]:
+               method: str = "optimized-dwa", obstacles: int = 0,
+               planner: str = IMPROVED_PLANNERS[0]) -> List[Dict[str, Any]]:
     """Work items in a fixed order: parameter combinations (first parameter slowest), densities, maps."""
     items = []
     for combo in _combos(params):
@@ -162,6 +184,8 @@ def make_items(kind: str, params: Mapping[str, Sequence[float]], maps: Sequence[
                 it: Dict[str, Any] = {**combo, "density": d, "map": m}
                 if kind == "dwa":
                     it.update(method=method, obstacles=obstacles)
+                else:
+                    it["planner"] = planner
                 items.append(it)
     return items
 
@@ -185,7 +209,8 @@ def _values(name: str, vals: Any) -> Tuple[float, ...]:
     return out
 
 
-def _check_params(kind: str, params: Mapping[str, Any], method: str) -> Dict[str, Tuple[float, ...]]:
+def _check_params(kind: str, params: Mapping[str, Any], method: str,
+                  planner: str = IMPROVED_PLANNERS[0]) -> Dict[str, Tuple[float, ...]]:
     """Every parameter known and, for the DWA, read by `method`; defaults filled in; each combination
     validated by the planner / DWAConfig (ranges are checked once, in the core) before any work starts."""
     known = _params_of(kind)
@@ -203,16 +228,17 @@ def _check_params(kind: str, params: Mapping[str, Any], method: str) -> Dict[str
         names = used
     else:
         names = tuple(known)
-    out = {p: (_values(p, params[p]) if p in params else (known[p][1],)) for p in names}
+    base = defaults(kind)
+    out = {p: (_values(p, params[p]) if p in params else (base[p],)) for p in names}
     for combo in _combos(out):
         if kind == "improved_astar":
             from . import registry
 
-            registry.make_planner("improved-astar", beta=combo["beta"], concave_penalty=combo["sigma"])
+            registry.make_planner(planner, beta=combo["beta"], concave_penalty=combo["sigma"])
         else:
             from .dwa import DWAConfig
 
-            DWAConfig(**{DWA_PARAMS[p][0]: v for p, v in combo.items()})
+            DWAConfig(**{DWA_PARAMS[p]: v for p, v in combo.items()})
     return out
 
 
@@ -255,7 +281,7 @@ class SweepResult:
 def run_sweep(kind: str, params: Mapping[str, Any], maps: Any = 10, densities: Optional[Sequence[int]] = None,
               out: Any = "sweep", method: str = "optimized-dwa", obstacles: int = 0, jobs: int = 1,
               scheduler: Any = None, progress: Optional[bool] = None, chunk_size: Optional[int] = None,
-              plots: bool = True) -> SweepResult:
+              plots: bool = True, planner: str = IMPROVED_PLANNERS[0]) -> SweepResult:
     """Runs a sweep and writes ``sweep.csv``, ``summary.csv``, ``summary.md`` and ``heatmap_P_Q.png`` per pair
     of swept parameters into `out`.
 
@@ -265,16 +291,19 @@ def run_sweep(kind: str, params: Mapping[str, Any], maps: Any = 10, densities: O
         maps: a count N (map indices 0..N-1) or explicit map indices.
         densities: obstacle densities in integer percent (default 10, 20 / 10, 30).
         method, obstacles: DWA sweep only: "optimized-dwa" or "dwa"; random moving discs per run.
+        planner: improved-A* sweep only: a name of IMPROVED_PLANNERS.
         jobs, scheduler, progress, chunk_size: where the items run (gridnav.runner.run_items).
     """
     kind = check_choice(kind, "kind", set(KINDS))
     if kind == "dwa":
         method = check_choice(method, "method", set(DWA_METHOD_PARAMS))
         obstacles = check_int(obstacles, "obstacles", minimum=0)
-    full = _check_params(kind, params, method)
+    if kind == "improved_astar":
+        planner = check_choice(planner, "planner", set(IMPROVED_PLANNERS))
+    full = _check_params(kind, params, method, planner)
     map_idx = _check_maps(maps)
     dens = _check_densities(DEFAULT_DENSITIES[kind] if densities is None else densities)
-    items = make_items(kind, full, map_idx, dens, method, obstacles)
+    items = make_items(kind, full, map_idx, dens, method, obstacles, planner)
     fn = improved_astar_row if kind == "improved_astar" else dwa_row
     rows = run_items([(fn, it) for it in items], jobs, progress, label=f"sweep {kind}", scheduler=scheduler,
                      chunk_size=chunk_size)

@@ -91,10 +91,19 @@ def test_sweep_row_reruns_alone(tmp_path, capsys, monkeypatch):
     assert again == [row]
 
 
+def test_defaults_come_from_the_planner_and_the_dwa_config():
+    from gridnav import DWAConfig
+
+    assert sweep.defaults("improved_astar") == {"beta": 0.5, "sigma": 10.0}  # the paper's values
+    cfg = DWAConfig()
+    assert sweep.defaults("dwa") == {"k1": cfg.heading_weight, "k2": cfg.clearance_weight, "k3": cfg.velocity_weight,
+                                     "k4": cfg.path_weight, "k2_min": cfg.k2_min, "k2_max": cfg.k2_max}
+
+
 def test_rerun_command_keeps_every_digit():
-    item = {"beta": 0.1234567891234, "sigma": 10.0, "density": 20, "map": 4}
+    item = {"beta": 0.1234567891234, "sigma": 10.0, "planner": "improved-astar-paper", "density": 20, "map": 4}
     cmd = sweep.rerun_command("improved_astar", item).split()
-    assert float(cmd[cmd.index("--beta") + 1]) == item["beta"]
+    assert float(cmd[cmd.index("--beta") + 1]) == item["beta"] and cmd[cmd.index("--planner") + 1] == item["planner"]
     dwa = {"k1": 1e-7, "k3": 0.2, "k4": 0.1, "k2_min": 0.2, "k2_max": 0.3, "method": "optimized-dwa",
            "obstacles": 3, "density": 30, "map": 2}
     cmd = sweep.rerun_command("dwa", dwa).split()
@@ -105,12 +114,27 @@ def test_sweep_matches_the_reproduce_experiment():
     """Map j of the sweep is random map seed j of the report's improved-A* experiment (same planner, same map)."""
     from gridnav.experiments import improved_astar as ia
 
-    items = sweep.make_items("improved_astar", {"beta": [0.5], "sigma": [10.0]}, [3], [20])
+    items = sweep.make_items("improved_astar", {"beta": [0.5], "sigma": [10.0]}, [3], [20],
+                             planner="improved-astar-paper")  # the report's rule
     row = sweep.improved_astar_row(items[0])
     ref = {r["algorithm"]: r for r in ia.random_rows(3, 20, ablations=False)}
     assert row["expansions"] == ref["improved"]["expansions"]
     assert row["length"] == ref["improved"]["length"]
     assert row["classic_expansions"] == ref["classic"]["expansions"]
+
+
+def test_dwa_sweep_matches_the_report_density_table():
+    """Map j of the DWA sweep (default weights) is the report's density map j, driven the same way."""
+    from gridnav.experiments import dwa_density
+
+    item = sweep.make_items("dwa", {"k1": [0.05], "k3": [0.2], "k4": [0.1], "k2_min": [0.2], "k2_max": [0.3]},
+                            [2], [30])[0]
+    row = sweep.dwa_row(item)
+    ref = dwa_density.run_item({"density": 0.3, "index": 2, "entries": ["method:optimized-dwa"]})
+    assert row["map_seed"] == ref["map_seed"] and row["draws"] == ref["draws"]
+    r = ref["rows"][0]
+    assert (row["success"], row["reason"], row["length_m"], row["turns"]) == \
+        (r["success"], r["reason"], r["length_m"], r["turns"])
 
 
 def test_dwa_sweep_on_cluster_equals_local(address, tmp_path, capsys, monkeypatch):

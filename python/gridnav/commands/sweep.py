@@ -39,7 +39,7 @@ def _run(args) -> int:
     if args.jobs is not None and args.jobs < 1:
         raise ValueError(f"--jobs must be >= 1, got {args.jobs}")
     maps = args.map if args.map is not None else args.maps
-    extra = dict(method=args.method, obstacles=args.obstacles) if kind == "dwa" else {}
+    extra = dict(method=args.method, obstacles=args.obstacles) if kind == "dwa" else dict(planner=args.planner)
     try:
         check_scheduler_option(args.scheduler, args.jobs)
         jobs = args.jobs if args.jobs is not None else (os.cpu_count() or 1)
@@ -74,19 +74,22 @@ def _common(p: argparse.ArgumentParser, default_density: str) -> None:
 
 
 def register(sub) -> None:
-    from ..sweep import DWA_PARAMS, IMPROVED_PARAMS
+    from ..sweep import DWA_PARAMS, IMPROVED_PARAMS, IMPROVED_PLANNERS, defaults
 
     p = sub.add_parser("sweep", help="parameter sweeps over random maps (CSV, summary, heat maps; Dask-ready)")
     ssub = p.add_subparsers(dest="sweep", metavar="SWEEP", required=True)
     ia = ssub.add_parser("improved-astar", help="improved A* (beta, sigma) vs classic A* on 35 x 35 random maps")
-    for name, (kw, default) in IMPROVED_PARAMS.items():
+    for name, kw in IMPROVED_PARAMS.items():
         ia.add_argument(f"--{name}", type=_number_list, default=None, metavar="V[,V...]",
-                        help=f"values of {name} (ImprovedAStar {kw}; default {default:g})")
+                        help=f"values of {name} (ImprovedAStar {kw}; default {defaults('improved_astar')[name]:g})")
+    ia.add_argument("--planner", default=IMPROVED_PLANNERS[0], choices=IMPROVED_PLANNERS,
+                    help="improved-astar (start/goal pockets exempt from sigma, default) or improved-astar-paper "
+                         "(the paper's rule, as in the report)")
     _common(ia, "10,20")
     dw = ssub.add_parser("dwa", help="DWA weights k1..k4 via gridnav.simulate on the 20 x 20 density-sweep maps")
-    for name, (fld, default) in DWA_PARAMS.items():
+    for name, fld in DWA_PARAMS.items():
         dw.add_argument(f"--{name.replace('_', '-')}", dest=name, type=_number_list, default=None,
-                        metavar="V[,V...]", help=f"values of {name} (DWAConfig.{fld}; default {default:g})")
+                        metavar="V[,V...]", help=f"values of {name} (DWAConfig.{fld}; default {defaults('dwa')[name]:g})")
     dw.add_argument("--method", default="optimized-dwa", choices=("optimized-dwa", "dwa"),
                     help="optimized-dwa (improved A* + optimised DWA, default) or dwa (classic A* + plain DWA)")
     dw.add_argument("--obstacles", type=int, default=0, metavar="M",
