@@ -56,6 +56,8 @@ def test_reproduce_on_cluster_equals_local(address, tmp_path, capsys):
     b = read_csv(dsk / "improved_astar_table.csv", lambda c: c in IA_TIMING)
     assert len(a) >= 10 and a == b
     assert {p.name for p in loc.iterdir()} == {p.name for p in dsk.iterdir()}
+    header = (dsk / "REPORT.md").read_text().split("\n\n")[1]
+    assert f"--scheduler {address}" in header and "on Dask" in header
     # the timing columns were measured on the workers too (present and positive), only not compared
     assert all(float(r["time_ms"]) > 0 for r in read_csv(dsk / "improved_astar_table.csv") if r["source"] == "ours")
 
