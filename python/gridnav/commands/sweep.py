@@ -87,9 +87,10 @@ def register(sub) -> None:
                          "(the paper's rule, as in the report)")
     _common(ia, "10,20")
     dw = ssub.add_parser("dwa", help="DWA weights k1..k4 via gridnav.simulate on the 20 x 20 density-sweep maps")
+    dwa_defaults = defaults("dwa")
     for name, fld in DWA_PARAMS.items():
         dw.add_argument(f"--{name.replace('_', '-')}", dest=name, type=_number_list, default=None,
-                        metavar="V[,V...]", help=f"values of {name} (DWAConfig.{fld}; default {defaults('dwa')[name]:g})")
+                        metavar="V[,V...]", help=f"values of {name} (DWAConfig.{fld}; default {dwa_defaults[name]:g})")
     dw.add_argument("--method", default="optimized-dwa", choices=("optimized-dwa", "dwa"),
                     help="optimized-dwa (improved A* + optimised DWA, default) or dwa (classic A* + plain DWA)")
     dw.add_argument("--obstacles", type=int, default=0, metavar="M",
