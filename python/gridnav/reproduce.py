@@ -141,24 +141,27 @@ def select(only: Optional[Sequence[str]] = None) -> List[Experiment]:
 
 
 def command_line(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-                 only: Optional[Sequence[str]] = None) -> str:
+                 only: Optional[Sequence[str]] = None, scheduler: Any = None) -> str:
     """The ``gridnav reproduce`` command equivalent to a :func:`run` call: the options that were given, and
     nothing that was left at its default."""
     parts = ["gridnav", "reproduce", "--out", str(out)]
     parts += ["--quick"] if quick else []
     parts += ["--jobs", str(jobs)] if jobs is not None else []
+    parts += ["--scheduler", scheduler] if isinstance(scheduler, str) else []
     parts += ["--only", *only] if only else []
     return shlex.join(parts)
 
 
 def _header(command: str, workers: int, jobs_given: bool, quick: bool, n_items: int, wall_s: float,
-            names: Sequence[str]) -> str:
+            names: Sequence[str], scheduler: Any = None) -> str:
     from . import __version__
 
     how = "--jobs" if jobs_given else "default: all cores"
     pool = "in this process" if workers == 1 else "in a local process pool"
+    where = (f"{workers} worker process{'es' if workers != 1 else ''} ({how}), {pool}" if scheduler is None
+             else f"on Dask, {scheduler if isinstance(scheduler, str) else 'a distributed.Client'}")
     return (f"# gridnav reproduction report\n\n"
-            f"Written by `{command}` ({workers} worker process{'es' if workers != 1 else ''} ({how}), {pool}; "
+            f"Written by `{command}` ({where}; "
             f"gridnav {__version__}, Python {platform.python_version()}, {platform.machine()}, "
             f"{os.cpu_count()} cores; {'quick' if quick else 'full'} run, {n_items} work items, "
             f"{wall_s:.1f} s wall).\n\n"
@@ -168,11 +171,12 @@ def _header(command: str, workers: int, jobs_given: bool, quick: bool, n_items: 
 
 
 def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
+        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None, scheduler: Any = None) -> Path:
     """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``.
 
-    ``jobs``: worker processes (None: all cores; 1: in this process). Everything is validated before the output
-    folder is created."""
+    ``jobs``: worker processes (None: all cores; 1: in this process). ``scheduler``: run the work items on Dask
+    instead ('local:N', a scheduler address or file, or a distributed.Client; gridnav.runner.run_items).
+    Everything is validated before the output folder is created."""
     jobs = None if jobs is None else check_int(jobs, "jobs", minimum=1)
     exps = select(only)
     workers = (os.cpu_count() or 1) if jobs is None else jobs
@@ -181,13 +185,13 @@ def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
     t0 = time.perf_counter()
     items = [(e, e.make_items(quick)) for e in exps]
     work = [(e.run_item, it) for e, its in items for it in its]
-    results = run_items(work, workers, progress, label="reproduce")
+    results = run_items(work, workers, progress, label="reproduce", scheduler=scheduler)
     sections, k = [], 0
     for e, its in items:
         sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
         k += len(its)
-    header = _header(command_line(out, quick, jobs, only), workers, jobs is not None, quick, len(work),
-                     time.perf_counter() - t0, [e.name for e in exps])
+    header = _header(command_line(out, quick, jobs, only, scheduler), workers, jobs is not None, quick, len(work),
+                     time.perf_counter() - t0, [e.name for e in exps], scheduler)
     return write_report(sections, out_dir, header)
 
 
