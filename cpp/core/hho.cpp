@@ -1,6 +1,7 @@
 // Harris Hawks Optimization path planner (Heidari et al. 2019). See include/gridnav/hho.hpp.
 #include "gridnav/hho.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -132,6 +133,9 @@ Validation HhoParams::validate() const {
   if (hawks < 2 || hawks > 100000) return Validation::fail("hawks", "must be in [2, 100000]");
   if (iterations < 1 || iterations > 10000000) return Validation::fail("iterations", "must be in [1, 10000000]");
   if (waypoints < 1 || waypoints > 10000) return Validation::fail("waypoints", "must be in [1, 10000]");
+  if (waypoints_max != 0 && (waypoints_max < waypoints || waypoints_max > 10000))
+    return Validation::fail("waypoints_max", "must be 0 or in [waypoints, 10000]");
+  if (corridor_cells < 1 || corridor_cells > 1000) return Validation::fail("corridor_cells", "must be in [1, 1000]");
   struct Named { const char* name; double value; };
   const Named nonneg[] = {{"segment_penalty", segment_penalty}, {"cell_penalty", cell_penalty},
                           {"length_penalty", length_penalty}, {"energy_scale", energy_scale},
@@ -141,6 +145,7 @@ Validation HhoParams::validate() const {
   if (init != HhoInit::Uniform && init != HhoInit::Line) return Validation::fail("init", "must be an HhoInit");
   if (encoding != HhoEncoding::Points && encoding != HhoEncoding::Offsets)
     return Validation::fail("encoding", "must be an HhoEncoding");
+  if (guide != HhoGuide::Line && guide != HhoGuide::Corridor) return Validation::fail("guide", "must be an HhoGuide");
   if (!std::isfinite(levy_beta) || levy_beta <= 0.0 || levy_beta > 2.0)
     return Validation::fail("levy_beta", "must be in (0, 2]");
   return Validation{};
@@ -168,36 +173,143 @@ void HhoPlanner::clamp(double* x) const {
   }
 }
 
+// ---- guide polyline (HhoGuide) ------------------------------------------------------------------------
+void HhoPlanner::build_guide(const Grid& grid) {
+  guide_.clear();
+  guide_.push_back(start_);
+  if (params_.guide == HhoGuide::Corridor) {
+    // Coarse grid: a coarse cell is free when any of its cells is free, so a coarse path exists whenever a
+    // fine one does (the fine path's cells project onto free, 8-adjacent coarse cells).
+    const int c = params_.corridor_cells, w = grid.width(), h = grid.height();
+    const int cw = (w + c - 1) / c, ch = (h + c - 1) / c;
+    if (coarse_.width() != cw || coarse_.height() != ch) coarse_ = Grid(cw, ch);
+    for (int cy = 0; cy < ch; ++cy)
+      for (int cx = 0; cx < cw; ++cx) {
+        bool any_free = false;
+        for (int y = cy * c; y < std::min(h, (cy + 1) * c) && !any_free; ++y)
+          for (int x = cx * c; x < std::min(w, (cx + 1) * c) && !any_free; ++x)
+            any_free = grid.is_free(x, y, params_.unknown_is_free);
+        coarse_.mutable_data()[coarse_.index(cx, cy)] = any_free ? kFree : kOccupied;
+      }
+    coarse_.touch();
+    const Cell2 cs{static_cast<int>(start_.x) / c, static_cast<int>(start_.y) / c};
+    const Cell2 cg{static_cast<int>(goal_.x) / c, static_cast<int>(goal_.y) / c};
+    corridor_astar_.plan(coarse_, cs, cg, corridor_result_);
+    // Interior coarse cells, as the centres of the fine cells they cover; start and goal stay exact.
+    if (corridor_result_.status == Status::Success)
+      for (std::size_t i = 1; i + 1 < corridor_result_.path.size(); ++i) {
+        const Cell2 q = corridor_result_.path[i];
+        const double x0 = q.x * c, x1 = std::min(w, (q.x + 1) * c) - 1.0;
+        const double y0 = q.y * c, y1 = std::min(h, (q.y + 1) * c) - 1.0;
+        guide_.push_back(Point2{(x0 + x1) / 2.0, (y0 + y1) / 2.0});
+      }
+  }
+  guide_.push_back(goal_);
+  guide_s_.assign(guide_.size(), 0.0);
+  for (std::size_t i = 1; i < guide_.size(); ++i)
+    guide_s_[i] = guide_s_[i - 1] + std::hypot(guide_[i].x - guide_[i - 1].x, guide_[i].y - guide_[i - 1].y);
+}
+
+Point2 HhoPlanner::guide_point(double s) const {
+  if (s <= 0.0) return guide_.front();
+  for (std::size_t i = 1; i < guide_.size(); ++i) {
+    if (s > guide_s_[i] && i + 1 < guide_.size()) continue;
+    const double len = guide_s_[i] - guide_s_[i - 1];
+    const double t = len > 0.0 ? std::fmin(1.0, (s - guide_s_[i - 1]) / len) : 0.0;
+    return Point2{guide_[i - 1].x + t * (guide_[i].x - guide_[i - 1].x),
+                  guide_[i - 1].y + t * (guide_[i].y - guide_[i - 1].y)};
+  }
+  return guide_.back();
+}
+
+double HhoPlanner::guide_param(Point2 p) const {
+  double best = std::numeric_limits<double>::infinity(), s = 0.0;
+  for (std::size_t i = 1; i < guide_.size(); ++i) {
+    const Point2 a = guide_[i - 1], b = guide_[i];
+    const double ux = b.x - a.x, uy = b.y - a.y, l2 = ux * ux + uy * uy;
+    const double t = l2 > 0.0 ? std::fmin(1.0, std::fmax(0.0, ((p.x - a.x) * ux + (p.y - a.y) * uy) / l2)) : 0.0;
+    const double ex = a.x + t * ux - p.x, ey = a.y + t * uy - p.y, d2 = ex * ex + ey * ey;
+    if (d2 < best) {
+      best = d2;
+      s = guide_s_[i - 1] + t * (guide_s_[i] - guide_s_[i - 1]);
+    }
+  }
+  return s;
+}
+
+// ---- decoding ------------------------------------------------------------------------------------------
+Point2 nearest_free_point(const Grid& g, Point2 p, bool unk) {
+  const bool inside = p.x >= -0.5 && p.x <= g.width() - 0.5 && p.y >= -0.5 && p.y <= g.height() - 0.5;
+  if (!inside) return p;  // also NaN
+  const int cx = static_cast<int>(std::lround(p.x)), cy = static_cast<int>(std::lround(p.y));
+  if (g.is_free(cx, cy, unk)) return p;
+  // Rings of growing Chebyshev radius r around p's cell: every cell of ring r is >= r - 0.5 from p, so the
+  // search stops once the best squared distance is within (r - 0.5)^2.
+  double best = std::numeric_limits<double>::infinity();
+  Point2 out = p;
+  auto consider = [&](int x, int y) {
+    if (!g.is_free(x, y, unk)) return;
+    const double d2 = (x - p.x) * (x - p.x) + (y - p.y) * (y - p.y);
+    if (d2 < best) {
+      best = d2;
+      out = Point2{static_cast<double>(x), static_cast<double>(y)};
+    }
+  };
+  const int rmax = std::max(g.width(), g.height());
+  for (int r = 1; r <= rmax; ++r) {
+    if (best <= (r - 0.5) * (r - 0.5)) break;
+    for (int d = -r; d <= r; ++d) {
+      consider(cx + d, cy - r);
+      consider(cx + d, cy + r);
+    }
+    for (int d = -r + 1; d <= r - 1; ++d) {
+      consider(cx - r, cy + d);
+      consider(cx + r, cy + d);
+    }
+  }
+  return out;
+}
+
 void HhoPlanner::decode(const double* x) {
-  const int k = params_.waypoints;
+  const int k = k_;
   decoded_.resize(static_cast<std::size_t>(k) + 2);
   decoded_[0] = start_;
   decoded_[k + 1] = goal_;
   if (params_.encoding == HhoEncoding::Offsets) {
-    // Station i/(K+1) of start -> goal, moved x[i] cells along the normal, clamped to the map.
+    // Station i of the guide, moved x[i] cells along the guide's normal there, clamped to the map; ordered
+    // along the guide by construction.
     const double wx = grid_->width() - 1.0, wy = grid_->height() - 1.0;
     for (int i = 0; i < k; ++i) {
-      const double f = static_cast<double>(i + 1) / (k + 1);
-      const double px = start_.x + f * (goal_.x - start_.x) + x[i] * nx_;
-      const double py = start_.y + f * (goal_.y - start_.y) + x[i] * ny_;
+      const double px = stations_[i].x + x[i] * normals_[i].x;
+      const double py = stations_[i].y + x[i] * normals_[i].y;
       decoded_[i + 1] = Point2{std::fmin(std::fmax(px, 0.0), wx), std::fmin(std::fmax(py, 0.0), wy)};
     }
-    return;  // already ordered along start -> goal
-  }
-  for (int i = 0; i < k; ++i) decoded_[i + 1] = Point2{x[2 * i] + off_x_, x[2 * i + 1] + off_y_};
-  if (!params_.sort_waypoints) return;
-  // Insertion sort of the K interior points by their projection on start -> goal (K is small).
-  const double ux = goal_.x - start_.x, uy = goal_.y - start_.y;
-  for (int i = 2; i <= k; ++i) {
-    const Point2 p = decoded_[i];
-    const double key = (p.x - start_.x) * ux + (p.y - start_.y) * uy;
-    int j = i - 1;
-    while (j >= 1 && (decoded_[j].x - start_.x) * ux + (decoded_[j].y - start_.y) * uy > key) {
-      decoded_[j + 1] = decoded_[j];
-      --j;
+  } else {
+    for (int i = 0; i < k; ++i) decoded_[i + 1] = Point2{x[2 * i] + off_x_, x[2 * i + 1] + off_y_};
+    if (params_.sort_waypoints) {
+      // Insertion sort of the K interior points along the guide: their projection on start -> goal (Line),
+      // or the arc length of their nearest guide point (Corridor). K is small.
+      const double ux = goal_.x - start_.x, uy = goal_.y - start_.y;
+      const bool along_line = guide_.size() == 2;
+      for (int i = 1; i <= k; ++i)
+        keys_[i] = along_line ? (decoded_[i].x - start_.x) * ux + (decoded_[i].y - start_.y) * uy
+                              : guide_param(decoded_[i]);
+      for (int i = 2; i <= k; ++i) {
+        const Point2 p = decoded_[i];
+        const double key = keys_[i];
+        int j = i - 1;
+        while (j >= 1 && keys_[j] > key) {
+          decoded_[j + 1] = decoded_[j];
+          keys_[j + 1] = keys_[j];
+          --j;
+        }
+        decoded_[j + 1] = p;
+        keys_[j + 1] = key;
+      }
     }
-    decoded_[j + 1] = p;
   }
+  if (params_.repair)
+    for (int i = 1; i <= k; ++i) decoded_[i] = nearest_free_point(*grid_, decoded_[i], params_.unknown_is_free);
 }
 
 namespace {
@@ -215,6 +327,12 @@ double polyline_fitness(const Grid& grid, const std::vector<Point2>& w, const Hh
   }
   feasible = bad_cells == 0;
   return len + prm.segment_penalty * bad_segments + prm.cell_penalty * bad_cells + prm.length_penalty * inside;
+}
+
+int polyline_blocked_cells(const Grid& grid, const std::vector<Point2>& w, bool unknown_is_free) {
+  int blocked = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) blocked += segment_blocked_cells(grid, w[i - 1], w[i], unknown_is_free);
+  return blocked;
 }
 }  // namespace
 
@@ -234,45 +352,10 @@ double HhoPlanner::fitness_of(const Grid& grid, const std::vector<Point2>& polyl
   return polyline_fitness(grid, polyline, params_, feasible);
 }
 
-PlanResult HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
-  PlanResult r;
-  plan(grid, start, goal, r);
-  return r;
-}
-
-void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
-  const auto t0 = std::chrono::steady_clock::now();
-  out.status = Status::NoPath;
-  out.path.clear();
-  out.waypoints.clear();
-  out.cost = 0.0;
-  out.expansions = 0;
-  out.metrics = PathMetrics{};
-  out.message.clear();
-  history_.clear();
-  best_.clear();
-  auto finish = [&](Status s, const char* msg) {
-    out.status = s;
-    if (msg) out.message = msg;
-    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  if (params_status_ != Status::Success) return finish(Status::InvalidArgument, "invalid HHO parameters");
-  const bool unk = params_.unknown_is_free;
-  if (!grid.is_free(start.x, start.y, unk)) return finish(Status::InvalidStart, "start is outside the grid or blocked");
-  if (!grid.is_free(goal.x, goal.y, unk)) return finish(Status::InvalidGoal, "goal is outside the grid or blocked");
-  start_ = Point2{static_cast<double>(start.x), static_cast<double>(start.y)};
-  goal_ = Point2{static_cast<double>(goal.x), static_cast<double>(goal.y)};
-  if (start == goal) {
-    out.waypoints.push_back(start_);
-    out.metrics = path_metrics(out.waypoints);
-    return finish(Status::Success, nullptr);
-  }
-
-  // 1. Set-up: bounds of the 2K-dimensional search space, buffers, generator.
-  grid_ = &grid;
-  rng_.reseed(params_.seed);
-  evaluations_ = 0;
-  const int n = params_.hawks, k = params_.waypoints, T = params_.iterations;
+// ---- one search ------------------------------------------------------------------------------------------
+void HhoPlanner::set_up_search(const Grid& grid) {
+  // Bounds of the search space (2K coordinates, or K offsets), the guide's stations and normals, buffers.
+  const int n = params_.hawks, k = k_;
   const bool offsets = params_.encoding == HhoEncoding::Offsets;
   const std::size_t d = static_cast<std::size_t>(offsets ? k : 2 * k);
   const double wx = grid.width() - 1.0, wy = grid.height() - 1.0;
@@ -284,18 +367,33 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
     lb_[j] = -(j % 2 ? off_y_ : off_x_);
     ub_[j] = lb_[j] + (j % 2 ? wy : wx);
   }
+  const double ux = goal_.x - start_.x, uy = goal_.y - start_.y, ul = std::hypot(ux, uy);
+  const double nx = -uy / ul, ny = ux / ul;  // unit normal of start -> goal
   if (offsets) {
     // Offsets: bounds +-R, R = the largest distance of a map corner from the start -> goal line.
-    const double ux = goal_.x - start_.x, uy = goal_.y - start_.y, ul = std::hypot(ux, uy);
-    nx_ = -uy / ul;
-    ny_ = ux / ul;
     double rmax = 0.0;
     for (const Point2 c : {Point2{0.0, 0.0}, Point2{wx, 0.0}, Point2{0.0, wy}, Point2{wx, wy}})
-      rmax = std::fmax(rmax, std::fabs((c.x - start_.x) * nx_ + (c.y - start_.y) * ny_));
+      rmax = std::fmax(rmax, std::fabs((c.x - start_.x) * nx + (c.y - start_.y) * ny));
     for (std::size_t j = 0; j < d; ++j) {
       lb_[j] = -rmax;
       ub_[j] = rmax;
     }
+  }
+  // Stations i/(K+1) of the guide and the guide's normal there (the chord of the neighbouring stations).
+  stations_.assign(static_cast<std::size_t>(k), Point2{});
+  normals_.assign(static_cast<std::size_t>(k), Point2{nx, ny});
+  const double total = guide_s_.back();
+  for (int i = 0; i < k; ++i) {
+    const double f = static_cast<double>(i + 1) / (k + 1);
+    if (guide_.size() == 2) {
+      stations_[i] = Point2{start_.x + f * (goal_.x - start_.x), start_.y + f * (goal_.y - start_.y)};
+      continue;
+    }
+    stations_[i] = guide_point(f * total);
+    const Point2 a = guide_point(static_cast<double>(i) / (k + 1) * total);
+    const Point2 b = guide_point(static_cast<double>(i + 2) / (k + 1) * total);
+    const double cl = std::hypot(b.x - a.x, b.y - a.y);
+    if (cl > 0.0) normals_[i] = Point2{-(b.y - a.y) / cl, (b.x - a.x) / cl};
   }
   pop_.assign(static_cast<std::size_t>(n) * d, 0.0);
   prev_.assign(pop_.size(), 0.0);
@@ -304,12 +402,16 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   mean_.assign(d, 0.0);
   y_.assign(d, 0.0);
   z_.assign(d, 0.0);
+  keys_.assign(static_cast<std::size_t>(k) + 2, 0.0);
   feasible_.assign(d, 0.0);
   feasible_fit_ = std::numeric_limits<double>::infinity();
-  history_.reserve(static_cast<std::size_t>(T));
-  double rabbit_fit = std::numeric_limits<double>::infinity();
+}
 
-  // 2. Initial population: uniform in [LB, UB] per dimension, or spread along start -> goal plus noise.
+void HhoPlanner::init_population() {
+  // Uniform in [LB, UB] per dimension, or spread along the guide's stations plus noise.
+  const int n = params_.hawks, k = k_;
+  const bool offsets = params_.encoding == HhoEncoding::Offsets;
+  const std::size_t d = lb_.size();
   if (params_.init == HhoInit::Line && offsets) {
     for (int i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < d; ++j) pop_[i * d + j] = params_.init_spread * (2.0 * rng_.uniform() - 1.0);
@@ -320,9 +422,8 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
     for (int i = 0; i < n; ++i) {
       double* x = &pop_[i * d];
       for (int w = 0; w < k; ++w) {
-        const double f = static_cast<double>(w + 1) / (k + 1);
-        x[2 * w] = start_.x + f * (goal_.x - start_.x) - off_x_ + s * (2.0 * rng_.uniform() - 1.0);
-        x[2 * w + 1] = start_.y + f * (goal_.y - start_.y) - off_y_ + s * (2.0 * rng_.uniform() - 1.0);
+        x[2 * w] = stations_[w].x - off_x_ + s * (2.0 * rng_.uniform() - 1.0);
+        x[2 * w + 1] = stations_[w].y - off_y_ + s * (2.0 * rng_.uniform() - 1.0);
       }
       clamp(x);
     }
@@ -342,9 +443,16 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   } else {
     for (std::size_t j = 0; j < pop_.size(); ++j) init_pop_[j] = pop_[j] + (j % 2 ? off_y_ : off_x_);
   }
+}
 
+double HhoPlanner::run_search() {
+  const int n = params_.hawks, T = params_.iterations;
+  const std::size_t d = lb_.size();
+  history_.clear();
+  history_.reserve(static_cast<std::size_t>(T));
+  double rabbit_fit = std::numeric_limits<double>::infinity();
   for (int t = 0; t < T; ++t) {
-    // 3. Evaluate every hawk (clamped to the bounds) and update the rabbit (best so far).
+    // 1. Evaluate every hawk (clamped to the bounds) and update the rabbit (best so far).
     for (int i = 0; i < n; ++i) {
       double* x = &pop_[i * d];
       clamp(x);
@@ -362,14 +470,14 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
     for (std::size_t j = 0; j < d; ++j) mean_[j] /= n;
     prev_ = pop_;
 
-    // 4. Move every hawk.
+    // 2. Move every hawk.
     for (int i = 0; i < n; ++i) {
       double* x = &pop_[i * d];
       const double e0 = 2.0 * rng_.uniform() - 1.0;  // E0 in (-1, 1)
       const double e = escaping_energy(e0, t, T, params_.energy_scale);
       const double ae = std::fabs(e);
       if (ae >= 1.0) {
-        // 4a. Exploration, eq. (1).
+        // 2a. Exploration, eq. (1).
         const double q = rng_.uniform();
         if (q >= 0.5) {
           int ri = static_cast<int>(rng_.uniform() * n);
@@ -384,7 +492,7 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
         }
         continue;
       }
-      // 4b. Exploitation.
+      // 2b. Exploitation.
       const double r = rng_.uniform();
       if (r >= 0.5 && ae < 0.5) {
         // Hard besiege, eq. (6).
@@ -416,20 +524,71 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
       }
     }
   }
+  return rabbit_fit;
+}
 
-  // 5. The rabbit is the answer; it is a path only if no segment sweeps a blocked cell.
-  // With keep_feasible, a colliding rabbit is replaced by the shortest collision-free polyline evaluated.
-  out.expansions = evaluations_;
-  decode(rabbit_.data());
-  int blocked = 0;
-  for (std::size_t i = 1; i < decoded_.size(); ++i)
-    blocked += segment_blocked_cells(grid, decoded_[i - 1], decoded_[i], unk);
-  if (blocked > 0 && params_.keep_feasible && std::isfinite(feasible_fit_)) {
-    decode(feasible_.data());
-    blocked = 0;
-    for (std::size_t i = 1; i < decoded_.size(); ++i)
-      blocked += segment_blocked_cells(grid, decoded_[i - 1], decoded_[i], unk);
+// ---- query -----------------------------------------------------------------------------------------------
+PlanResult HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
+  PlanResult r;
+  plan(grid, start, goal, r);
+  return r;
+}
+
+void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  out.status = Status::NoPath;
+  out.path.clear();
+  out.waypoints.clear();
+  out.cost = 0.0;
+  out.expansions = 0;
+  out.metrics = PathMetrics{};
+  out.message.clear();
+  history_.clear();
+  best_.clear();
+  guide_.clear();
+  k_ = params_.waypoints;
+  auto finish = [&](Status s, const char* msg) {
+    out.status = s;
+    if (msg) out.message = msg;
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (params_status_ != Status::Success) return finish(Status::InvalidArgument, "invalid HHO parameters");
+  const bool unk = params_.unknown_is_free;
+  if (!grid.is_free(start.x, start.y, unk)) return finish(Status::InvalidStart, "start is outside the grid or blocked");
+  if (!grid.is_free(goal.x, goal.y, unk)) return finish(Status::InvalidGoal, "goal is outside the grid or blocked");
+  start_ = Point2{static_cast<double>(start.x), static_cast<double>(start.y)};
+  goal_ = Point2{static_cast<double>(goal.x), static_cast<double>(goal.y)};
+  if (start == goal) {
+    out.waypoints.push_back(start_);
+    out.metrics = path_metrics(out.waypoints);
+    return finish(Status::Success, nullptr);
   }
+
+  // 1. The guide (the start -> goal segment, or a coarse corridor), the generator.
+  grid_ = &grid;
+  rng_.reseed(params_.seed);
+  evaluations_ = 0;
+  build_guide(grid);
+  // 2. Search with K waypoints; while the rabbit collides and waypoints_max allows, again with twice as many.
+  // With keep_feasible, a colliding rabbit is replaced by the shortest collision-free polyline evaluated.
+  int blocked = 0;
+  double rabbit_fit = 0.0;
+  for (;;) {
+    set_up_search(grid);
+    init_population();
+    rabbit_fit = run_search();
+    decode(rabbit_.data());
+    blocked = polyline_blocked_cells(grid, decoded_, unk);
+    if (blocked > 0 && params_.keep_feasible && std::isfinite(feasible_fit_)) {
+      decode(feasible_.data());
+      blocked = polyline_blocked_cells(grid, decoded_, unk);
+    }
+    if (blocked == 0 || params_.waypoints_max <= k_) break;
+    k_ = std::min(2 * k_, params_.waypoints_max);
+  }
+
+  // 3. The rabbit is the answer; it is a path only if no segment sweeps a blocked cell.
+  out.expansions = evaluations_;
   out.waypoints = decoded_;
   grid_ = nullptr;
   best_ = out.waypoints;

@@ -12,6 +12,9 @@ void bind_hho(py::module_& m) {
   py::enum_<HhoInit>(m, "HhoInit", "Initial population of the HHO planner.")
       .value("UNIFORM", HhoInit::Uniform)
       .value("LINE", HhoInit::Line);
+  py::enum_<HhoGuide>(m, "HhoGuide", "What the HHO stations follow (Corridor is an addition to the paper's HHO).")
+      .value("LINE", HhoGuide::Line)
+      .value("CORRIDOR", HhoGuide::Corridor);
   py::class_<HhoParams>(m, "HhoParams", "Parameters of the Harris Hawks Optimization planner.")
       .def(py::init<>())
       .def_readwrite("hawks", &HhoParams::hawks)
@@ -24,6 +27,10 @@ void bind_hho(py::module_& m) {
       .def_readwrite("init", &HhoParams::init)
       .def_readwrite("init_spread", &HhoParams::init_spread)
       .def_readwrite("keep_feasible", &HhoParams::keep_feasible)
+      .def_readwrite("guide", &HhoParams::guide)
+      .def_readwrite("corridor_cells", &HhoParams::corridor_cells)
+      .def_readwrite("repair", &HhoParams::repair)
+      .def_readwrite("waypoints_max", &HhoParams::waypoints_max)
       .def_readwrite("energy_scale", &HhoParams::energy_scale)
       .def_readwrite("jump_scale", &HhoParams::jump_scale)
       .def_readwrite("levy_beta", &HhoParams::levy_beta)
@@ -62,13 +69,17 @@ void bind_hho(py::module_& m) {
           "initial_population",
           [](const HhoPlanner& p) {
             const auto& v = p.initial_population();
-            const py::ssize_t k = static_cast<py::ssize_t>(p.params().waypoints);
+            const py::ssize_t k = static_cast<py::ssize_t>(p.waypoints_used());
             const py::ssize_t n = k > 0 ? static_cast<py::ssize_t>(v.size()) / (2 * k) : 0;
             py::array_t<double> a({n, k, static_cast<py::ssize_t>(2)});
             for (std::size_t i = 0; i < v.size(); ++i) a.mutable_data()[i] = v[i];
             return a;
           },
           "initial population of the last plan, (N, K, 2) waypoints in cell coordinates")
+      .def_property_readonly("guide", [](const HhoPlanner& p) { return points_to_array(p.guide()); },
+                             "guide polyline of the last plan (start ... goal, cells): the segment or the corridor")
+      .def_property_readonly("waypoints_used", &HhoPlanner::waypoints_used,
+                             "waypoints per hawk of the last plan's final search")
       .def_property_readonly(
           "best_polyline", [](const HhoPlanner& p) { return points_to_array(p.best_polyline()); },
           "best polyline of the last plan (start, waypoints, goal), also when it collides")
@@ -99,6 +110,14 @@ void bind_hho(py::module_& m) {
       },
       py::arg("grid"), py::arg("x0"), py::arg("y0"), py::arg("x1"), py::arg("y1"), py::arg("unknown_is_free") = false,
       "length of the segment inside blocked cells (cells)");
+  m.def(
+      "nearest_free_point",
+      [](const Grid& g, double x, double y, bool unk) {
+        const Point2 q = nearest_free_point(g, Point2{x, y}, unk);
+        return py::make_tuple(q.x, q.y);
+      },
+      py::arg("grid"), py::arg("x"), py::arg("y"), py::arg("unknown_is_free") = false,
+      "HHO's repair: (x, y) when its cell is free, else the centre of the nearest free cell (cells)");
   m.def(
       "segment_blocked_cells",
       [](const Grid& g, double x0, double y0, double x1, double y1, bool unk) {

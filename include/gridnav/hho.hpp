@@ -63,6 +63,12 @@ struct SegmentCollision {
 /// cells (cells touched only at a corner add a cell but no length).
 SegmentCollision segment_collision(const Grid& grid, Point2 p0, Point2 p1, bool unknown_is_free = false);
 
+/// The repair of HhoParams::repair: `p` itself when its cell (the cell whose square contains p, integer = centre)
+/// is free, else the centre of the free cell nearest to p (Euclidean; ties go to the first cell found, rings of
+/// growing Chebyshev radius), or `p` when the grid has no free cell or p lies outside the grid (or is NaN).
+/// Cell coordinates.
+Point2 nearest_free_point(const Grid& grid, Point2 p, bool unknown_is_free = false);
+
 /// How a hawk encodes its K waypoints.
 enum class HhoEncoding : std::uint8_t {
   Points,   ///< 2K free coordinates (x, y) per waypoint (dimension 2K)
@@ -73,7 +79,17 @@ enum class HhoEncoding : std::uint8_t {
 /// How the initial population is drawn.
 enum class HhoInit : std::uint8_t {
   Uniform,  ///< every coordinate uniform in [LB, UB] (HHO's default)
-  Line,     ///< waypoint i at start + i/(K+1) (goal - start) plus uniform noise in +-init_spread per coordinate
+  Line,     ///< waypoint i at station i/(K+1) of the guide (the start -> goal segment unless guide = Corridor)
+            ///< plus uniform noise in +-init_spread per coordinate (Offsets: on the offset)
+};
+
+/// The polyline that the stations of the Offsets encoding and of HhoInit::Line are laid along. Corridor is an
+/// ADDITION to the paper's baseline HHO (docs/hho.md, "Strengthened HHO"): it gives the swarm map information
+/// before the search; Line uses only the start and goal.
+enum class HhoGuide : std::uint8_t {
+  Line,      ///< the straight start -> goal segment
+  Corridor,  ///< a coarse grid path: 8-neighbour A* (no corner cutting) on the grid coarsened by corridor_cells
+             ///< (a coarse cell is free when any of its cells is free), through the coarse cells' centres
 };
 
 /// Parameters of the HHO planner (defaults: the optimised-DWA paper's 50 hawks, 200 iterations).
@@ -90,6 +106,14 @@ struct HhoParams {
   double init_spread = 3.0;        ///< HhoInit::Line: half-width of the uniform noise per coordinate, cells
   bool keep_feasible = false;      ///< post-check: if the rabbit collides, return the shortest collision-free
                                    ///< polyline evaluated during the search (if any)
+  // --- additions to the paper's baseline (docs/hho.md, "Strengthened HHO"); the defaults switch them off ---
+  HhoGuide guide = HhoGuide::Line; ///< what the stations of Offsets / HhoInit::Line follow
+  int corridor_cells = 1;          ///< HhoGuide::Corridor: side of a coarse cell, cells (1 = the grid's own
+                                   ///< 8-neighbour path)
+  bool repair = false;             ///< decode a waypoint lying in a blocked cell as the centre of the nearest free
+                                   ///< cell (Euclidean), so no hawk wastes its evaluation inside an obstacle
+  int waypoints_max = 0;           ///< if the K-waypoint search ends colliding, search again with 2K, 4K, ...
+                                   ///< waypoints up to waypoints_max (0 = one search with K; else >= waypoints)
   double energy_scale = 2.0;       ///< beta1 of the paper read as the 2 in E = 2 E0 (1 - t/T), eq. (3)
   double jump_scale = 2.0;         ///< beta2 of the paper read as the 2 in J = 2 (1 - r5), eq. (4)
   double levy_beta = 1.5;          ///< Levy exponent beta of eq. (9)
@@ -137,11 +161,21 @@ class HhoPlanner {
   const std::vector<double>& initial_population() const { return init_pop_; }
   /// Fitness of a full polyline (start, waypoints..., goal) on `grid`: length + penalties, cells.
   double fitness_of(const Grid& grid, const std::vector<Point2>& polyline) const;
+  /// Guide polyline of the last plan() (start ... goal, cell coordinates): the segment, or the corridor.
+  const std::vector<Point2>& guide() const { return guide_; }
+  /// Waypoints per hawk of the last plan()'s final search (K, or more when waypoints_max let it grow).
+  int waypoints_used() const { return k_; }
 
  private:
-  double fitness(const double* x);  // x: 2K coordinates of one hawk; uses grid_/start_/goal_
+  double fitness(const double* x);  // x: one hawk (2K or K coordinates); uses grid_/start_/goal_
   void clamp(double* x) const;
   void decode(const double* x);  // fills decoded_
+  void build_guide(const Grid& grid);          // guide_, guide_s_ (cumulative arc length)
+  Point2 guide_point(double s) const;          // point at arc length s of the guide
+  double guide_param(Point2 p) const;          // arc length of p's nearest point on the guide
+  void set_up_search(const Grid& grid);        // bounds, stations, buffers for k_ waypoints
+  void init_population();                      // pop_ and init_pop_
+  double run_search();                         // T iterations; returns the rabbit's fitness
 
   HhoParams params_;
   Status params_status_ = Status::Success;
@@ -152,7 +186,14 @@ class HhoPlanner {
   // Population (N x 2K), fitness, rabbit, mean and the dive candidates; reserved once per size.
   std::vector<double> pop_, prev_, fit_, rabbit_, mean_, y_, z_, lb_, ub_;
   double off_x_ = 0, off_y_ = 0;  // frame offset: cell coordinate = search coordinate + offset
-  double nx_ = 0, ny_ = 0;        // unit normal of start -> goal (HhoEncoding::Offsets)
+  int k_ = 0;                     // waypoints of the current search
+  std::vector<Point2> guide_;     // guide polyline (start ... goal)
+  std::vector<double> guide_s_;   // cumulative arc length of guide_
+  std::vector<Point2> stations_;  // K stations on the guide (Offsets, HhoInit::Line)
+  std::vector<Point2> normals_;   // unit normal of the guide at each station (Offsets)
+  Grid coarse_;                   // HhoGuide::Corridor: the coarsened grid, rebuilt per query
+  AStarPlanner corridor_astar_;   // its 8-neighbour search
+  PlanResult corridor_result_;
   std::vector<double> history_;
   std::vector<Point2> best_;
   std::vector<Point2> decoded_;  // one decoded polyline (start, waypoints, goal)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'ConcaveLibrary', 'ConcaveShape', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoGuide', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'nearest_free_point', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -659,14 +659,63 @@ class HhoInit:
     @property
     def value(self) -> int:
         ...
+class HhoGuide:
+    """
+    What the HHO stations follow (Corridor is an addition to the paper's HHO).
+    
+    Members:
+    
+      LINE
+    
+      CORRIDOR
+    """
+    CORRIDOR: typing.ClassVar[HhoGuide]
+    LINE: typing.ClassVar[HhoGuide]
+    __members__: typing.ClassVar[dict[str, HhoGuide]]
+    @typing.overload
+    def __eq__(self, other: HhoGuide) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HhoGuide) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class HhoParams:
     """
     Parameters of the Harris Hawks Optimization planner.
     """
     centered_frame: bool
     encoding: HhoEncoding
+    guide: HhoGuide
     init: HhoInit
     keep_feasible: bool
+    repair: bool
     sort_waypoints: bool
     unknown_is_free: bool
     def __init__(self) -> None:
@@ -678,6 +727,12 @@ class HhoParams:
         ...
     @cell_penalty.setter
     def cell_penalty(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def corridor_cells(self) -> int:
+        ...
+    @corridor_cells.setter
+    def corridor_cells(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def energy_scale(self) -> float:
@@ -745,6 +800,12 @@ class HhoParams:
     @waypoints.setter
     def waypoints(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+    @property
+    def waypoints_max(self) -> int:
+        ...
+    @waypoints_max.setter
+    def waypoints_max(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class HhoPlanner:
     def __init__(self, params: HhoParams) -> None:
         ...
@@ -760,6 +821,11 @@ class HhoPlanner:
         best polyline of the last plan (start, waypoints, goal), also when it collides
         """
     @property
+    def guide(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        guide polyline of the last plan (start ... goal, cells): the segment or the corridor
+        """
+    @property
     def history(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         best fitness after each iteration of the last plan (cells)
@@ -772,6 +838,11 @@ class HhoPlanner:
     @property
     def params(self) -> HhoParams:
         ...
+    @property
+    def waypoints_used(self) -> int:
+        """
+        waypoints per hawk of the last plan's final search
+        """
 class Xoshiro256:
     """
     The HHO planner's random generator (xoshiro256** seeded by splitmix64).
@@ -1080,6 +1151,10 @@ def levy_step(u: typing.SupportsFloat | typing.SupportsIndex, v: typing.Supports
 def load_octomap(path: str, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown: str = 'occupied') -> tuple:
     """
     Reads a .bt/.ot and projects [z_min, z_max]; returns (grid or None, error message).
+    """
+def nearest_free_point(grid: Grid, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> tuple[float, float]:
+    """
+    HHO's repair: (x, y) when its cell is free, else the centre of the nearest free cell (cells)
     """
 def octomap_convert(src: str, dst: str) -> None:
     """

@@ -21,6 +21,22 @@ _INT32 = dict(minimum=-(2**31), maximum=2**31 - 1)
 TUNED_PARAMS = {"hawks": 50, "iterations": 200, "waypoints": 10, "encoding": "offsets", "init": "line",
                 "init_spread": 3.0, "length_penalty": 20.0}
 
+#: The faithful HHO of the density sweep per map family (gridnav.experiments.density_maps.FAMILIES), chosen by the
+#: second tuning study on each family's tuning maps (docs/hho.md): the i.i.d. family keeps TUNED_PARAMS; on the block
+#: family the continuous penalty alone (no per-segment / per-cell constants, with the post-check) is best.
+TUNED_PARAMS_BY_FAMILY = {
+    "iid": dict(TUNED_PARAMS),
+    "blocks": {**TUNED_PARAMS, "segment_penalty": 0.0, "cell_penalty": 0.0, "keep_feasible": True},
+}
+
+#: ADDITIONS to the paper's HHO that make the STRENGTHENED HHO (registry planner ``"hho-guided"``; docs/hho.md,
+#: "Strengthened HHO"), chosen by the same study: the offsets are laid along the 8-neighbour grid path instead of
+#: the start-goal line (``guide="corridor"``, ``corridor_cells=1``), and a search that ends colliding is repeated
+#: with 20, then 40 waypoints (``waypoints_max=40``). Operators, 50 hawks and 200 iterations are unchanged.
+GUIDE_ADDITIONS = {"guide": "corridor", "corridor_cells": 1, "waypoints_max": 40}
+#: The strengthened HHO: TUNED_PARAMS plus GUIDE_ADDITIONS (per family: TUNED_PARAMS_BY_FAMILY[f] + GUIDE_ADDITIONS).
+GUIDED_PARAMS = {**TUNED_PARAMS, **GUIDE_ADDITIONS}
+
 
 class HHO(GridPlanner):
     """Harris Hawks Optimization path planner.
@@ -44,6 +60,13 @@ class HHO(GridPlanner):
             start + i/(K+1) (goal - start) plus uniform noise in +-``init_spread`` cells per coordinate).
         init_spread: noise half-width of ``init="line"``, cells.
         keep_feasible: if the best hawk collides, return the shortest collision-free polyline evaluated instead.
+        guide: ``"line"`` (the stations of ``encoding="offsets"`` and ``init="line"`` lie on the start -> goal
+            segment) or ``"corridor"`` (they lie on a coarse grid path; an ADDITION to the paper's HHO, see
+            docs/hho.md "Strengthened HHO").
+        corridor_cells: side of a coarse cell of ``guide="corridor"``, cells (1 = the grid's own 8-neighbour path).
+        repair: decode a waypoint lying in a blocked cell as the centre of the nearest free cell (an addition).
+        waypoints_max: if the search ends colliding, search again with 2K, 4K, ... waypoints up to this many
+            (0 = never; an addition).
         energy_scale: the 2 in E = 2 E0 (1 - t/T) (our reading of the paper's beta1 = 2).
         jump_scale: the 2 in J = 2 (1 - r5) (our reading of the paper's beta2 = 2).
         levy_beta: exponent of the Levy flight (1.5 in HHO).
@@ -62,7 +85,8 @@ class HHO(GridPlanner):
                  jump_scale: float = 2.0, levy_beta: float = 1.5, levy_scale: float = 0.01,
                  centered_frame: bool = True, sort_waypoints: bool = True, unknown_is_free: bool = False,
                  length_penalty: float = 0.0, encoding: str = "points", init: str = "uniform", init_spread: float = 3.0,
-                 keep_feasible: bool = False):
+                 keep_feasible: bool = False, guide: str = "line", corridor_cells: int = 1, repair: bool = False,
+                 waypoints_max: int = 0):
         # Types are checked here, ranges once in the core (HhoParams::validate()).
         given = dict(locals())
         p = _core.HhoParams()
@@ -79,6 +103,11 @@ class HHO(GridPlanner):
         p.init = _core.HhoInit.LINE if init == "line" else _core.HhoInit.UNIFORM
         p.init_spread = check_real(init_spread, "init_spread")
         p.keep_feasible = check_bool(keep_feasible, "keep_feasible")
+        guide = check_choice(guide, "guide", ("line", "corridor"))
+        p.guide = _core.HhoGuide.CORRIDOR if guide == "corridor" else _core.HhoGuide.LINE
+        p.corridor_cells = check_int(corridor_cells, "corridor_cells", **_INT32)
+        p.repair = check_bool(repair, "repair")
+        p.waypoints_max = check_int(waypoints_max, "waypoints_max", **_INT32)
         p.energy_scale = check_real(energy_scale, "energy_scale")
         p.jump_scale = check_real(jump_scale, "jump_scale")
         p.levy_beta = check_real(levy_beta, "levy_beta")
@@ -104,6 +133,16 @@ class HHO(GridPlanner):
         return self._planner.initial_population
 
     @property
+    def guide(self) -> np.ndarray:
+        """Guide polyline of the last ``plan()`` (start ... goal, cells): the start-goal segment or the corridor."""
+        return self._planner.guide
+
+    @property
+    def waypoints_used(self) -> int:
+        """Waypoints per hawk of the last ``plan()``'s final search (more than K when ``waypoints_max`` grew it)."""
+        return self._planner.waypoints_used
+
+    @property
     def best_polyline(self) -> np.ndarray:
         """Best polyline of the last ``plan()`` (start, waypoints, goal), also when it collides."""
         return self._planner.best_polyline
@@ -123,7 +162,9 @@ class HHO(GridPlanner):
                 f"length_penalty={p.length_penalty}, "
                 f"encoding={'offsets' if p.encoding == _core.HhoEncoding.OFFSETS else 'points'!r}, "
                 f"init={'line' if p.init == _core.HhoInit.LINE else 'uniform'!r}, "
-                f"init_spread={p.init_spread}, keep_feasible={p.keep_feasible})")
+                f"init_spread={p.init_spread}, keep_feasible={p.keep_feasible}, "
+                f"guide={'corridor' if p.guide == _core.HhoGuide.CORRIDOR else 'line'!r}, "
+                f"corridor_cells={p.corridor_cells}, repair={p.repair}, waypoints_max={p.waypoints_max})")
 
 
 def levy_sigma(beta: float = 1.5) -> float:

@@ -376,3 +376,239 @@ TEST(HhoPlanner, NewParamsValidated) {
     EXPECT_EQ(b.validate().status, Status::InvalidArgument);
   }
 }
+
+// ---- additions to the paper's HHO (docs/hho.md, "Strengthened HHO") ---------------------------------
+namespace {
+// Three walls that the path must wind around (x = 5 and 15 hang from the top, x = 10 stands on the bottom):
+// no polyline that is a graph over the start -> goal diagonal gets through.
+Grid comb_map() {
+  Grid g(20, 20);
+  for (int y = 0; y <= 15; ++y) {
+    g.set(5, 19 - y, 1);
+    g.set(15, 19 - y, 1);
+    g.set(10, y, 1);
+  }
+  return g;
+}
+HhoParams guided(std::uint64_t seed) {
+  HhoParams p;
+  p.seed = seed;
+  p.encoding = HhoEncoding::Offsets;
+  p.waypoints = 10;
+  p.init = HhoInit::Line;
+  p.length_penalty = 20.0;
+  p.guide = HhoGuide::Corridor;
+  p.corridor_cells = 1;
+  p.waypoints_max = 40;
+  return p;
+}
+}  // namespace
+
+TEST(HhoGuideTest, LineGuideIsTheSegment) {
+  Grid g = comb_map();
+  HhoPlanner p(small());
+  p.plan(g, {1, 1}, {18, 18});
+  ASSERT_EQ(p.guide().size(), 2u);
+  EXPECT_EQ(p.guide().front().x, 1.0);
+  EXPECT_EQ(p.guide().back().y, 18.0);
+}
+
+TEST(HhoGuideTest, CorridorOneIsTheGridPath) {
+  // corridor_cells = 1: the guide is the 8-neighbour A* path itself (start and goal included).
+  Grid g = comb_map();
+  HhoParams prm = guided(0);
+  prm.iterations = 1;
+  HhoPlanner p(prm);
+  p.plan(g, {1, 1}, {18, 18});
+  const PlanResult a = astar(g, {1, 1}, {18, 18});
+  ASSERT_TRUE(a.found());
+  ASSERT_EQ(p.guide().size(), a.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(p.guide()[i].x, a.path[i].x);
+    EXPECT_EQ(p.guide()[i].y, a.path[i].y);
+  }
+}
+
+TEST(HhoGuideTest, CoarseCorridorCentresAndFallback) {
+  Grid g = comb_map();
+  HhoParams prm = guided(0);
+  prm.iterations = 1;
+  prm.corridor_cells = 2;
+  HhoPlanner p(prm);
+  p.plan(g, {1, 1}, {18, 18});
+  const auto& w = p.guide();
+  ASSERT_GT(w.size(), 4u);
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    // Centre of a 2 x 2 coarse cell (x = 2 cx + 0.5) that holds at least one free cell; 8-adjacent steps.
+    EXPECT_EQ(std::fmod(w[i].x, 2.0), 0.5);
+    EXPECT_EQ(std::fmod(w[i].y, 2.0), 0.5);
+    const int x0 = static_cast<int>(w[i].x - 0.5), y0 = static_cast<int>(w[i].y - 0.5);
+    EXPECT_TRUE(g.is_free(x0, y0) || g.is_free(x0 + 1, y0) || g.is_free(x0, y0 + 1) || g.is_free(x0 + 1, y0 + 1));
+    if (i > 1) EXPECT_LE(std::fmax(std::fabs(w[i].x - w[i - 1].x), std::fabs(w[i].y - w[i - 1].y)), 2.0);
+  }
+  // A coarse cell is free when any of its cells is: the 1-cell walls vanish at 2 x 2 (each coarse cell they cross
+  // keeps a free cell), so the coarse corridor runs nearly straight, through the walls, and is shorter than the
+  // fine path (the reason the tuning study finds coarse guides of little help on thin-walled maps).
+  double len = 0.0;
+  int through_walls = 0;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    len += std::hypot(w[i].x - w[i - 1].x, w[i].y - w[i - 1].y);
+    through_walls += segment_blocked_cells(g, w[i - 1], w[i]);
+  }
+  EXPECT_LT(len, astar(g, {1, 1}, {18, 18}).cost);
+  EXPECT_GT(through_walls, 0);
+  // No corridor (the goal is walled in): the guide falls back to the segment.
+  Grid closed(10, 10);
+  for (int x = 5; x <= 9; ++x) closed.set(x, 5, 1);
+  for (int y = 5; y <= 9; ++y) closed.set(5, y, 1);
+  prm.corridor_cells = 1;
+  HhoPlanner q(prm);
+  EXPECT_EQ(q.plan(closed, {1, 1}, {8, 8}).status, Status::NoPath);
+  EXPECT_EQ(q.guide().size(), 2u);
+}
+
+TEST(HhoGuideTest, OffsetsStartOnTheCorridor) {
+  // init_spread = 0: every initial waypoint is a station of the corridor, i.e. lies on the guide polyline.
+  Grid g = comb_map();
+  HhoParams prm = guided(2);
+  prm.iterations = 1;
+  prm.init_spread = 0.0;
+  prm.waypoints_max = 0;
+  HhoPlanner p(prm);
+  p.plan(g, {1, 1}, {18, 18});
+  const auto& v = p.initial_population();
+  const auto& w = p.guide();
+  ASSERT_EQ(v.size(), static_cast<std::size_t>(prm.hawks * prm.waypoints * 2));
+  for (std::size_t j = 0; j < v.size(); j += 2) {
+    double best = 1e300;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const double ux = w[i].x - w[i - 1].x, uy = w[i].y - w[i - 1].y;
+      const double t = std::fmin(1.0, std::fmax(0.0, ((v[j] - w[i - 1].x) * ux + (v[j + 1] - w[i - 1].y) * uy) /
+                                                          (ux * ux + uy * uy)));
+      best = std::fmin(best, std::hypot(w[i - 1].x + t * ux - v[j], w[i - 1].y + t * uy - v[j + 1]));
+    }
+    EXPECT_LT(best, 1e-9);
+  }
+}
+
+TEST(HhoGuideTest, GuidedSolvesTheComb) {
+  // The faithful encoding (offsets from the start -> goal line) cannot represent a path through the comb; the
+  // corridor guide with K growing from 10 finds one for every seed, collision-free and reproducible.
+  Grid g = comb_map();
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    HhoPlanner p(guided(seed)), again(guided(seed));
+    const PlanResult r = p.plan(g, {1, 1}, {18, 18});
+    ASSERT_TRUE(r.found()) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(all_segments_free(g, r.waypoints));
+    EXPECT_EQ(r.waypoints.size(), static_cast<std::size_t>(p.waypoints_used()) + 2);
+    // With the line guide the same search cannot succeed: a path through the comb goes back along the diagonal
+    // (x + y falls from about 23 to 14 between the walls), and offsets from the line give one point per station.
+    HhoParams line = guided(seed);
+    line.guide = HhoGuide::Line;
+    HhoPlanner faithful(line);
+    EXPECT_EQ(faithful.plan(g, {1, 1}, {18, 18}).status, Status::NoPath);
+    const PlanResult r2 = again.plan(g, {1, 1}, {18, 18});
+    EXPECT_EQ(r2.expansions, r.expansions);
+    EXPECT_EQ(r2.metrics.length, r.metrics.length);
+  }
+}
+
+TEST(HhoGuideTest, WaypointsGrowOnlyWhenNeeded) {
+  // K = 1 cannot thread the comb; with waypoints_max the search is repeated with 2, 4, ... waypoints.
+  Grid g = comb_map();
+  HhoParams prm = guided(1);
+  prm.waypoints = 1;
+  prm.waypoints_max = 0;
+  HhoPlanner one(prm);
+  const PlanResult r1 = one.plan(g, {1, 1}, {18, 18});
+  EXPECT_EQ(r1.status, Status::NoPath);
+  EXPECT_EQ(one.waypoints_used(), 1);
+  prm.waypoints_max = 64;
+  HhoPlanner grow(prm);
+  const PlanResult r = grow.plan(g, {1, 1}, {18, 18});
+  ASSERT_TRUE(r.found()) << r.message;
+  EXPECT_GT(grow.waypoints_used(), 1);
+  EXPECT_GT(r.expansions, r1.expansions);  // the failed searches' evaluations are counted
+  EXPECT_EQ(grow.history().size(), static_cast<std::size_t>(prm.iterations));  // the last search's
+  // On an open map the first search succeeds and K stays.
+  Grid open(20, 20);
+  HhoPlanner o(prm);
+  ASSERT_TRUE(o.plan(open, {1, 1}, {18, 18}).found());
+  EXPECT_EQ(o.waypoints_used(), 1);
+}
+
+TEST(HhoRepair, NearestFreePoint) {
+  Grid g = square_map();  // blocked x, y in 4..6
+  const Point2 in_free = nearest_free_point(g, {2.3, 1.7});
+  EXPECT_EQ(in_free.x, 2.3);
+  EXPECT_EQ(in_free.y, 1.7);
+  const Point2 c = nearest_free_point(g, {5.0, 5.0});  // centre of the square: four cells at distance 2
+  EXPECT_NEAR(std::hypot(c.x - 5.0, c.y - 5.0), 2.0, 1e-12);
+  const Point2 e = nearest_free_point(g, {4.2, 5.1});  // near the left edge: cell (3, 5)
+  EXPECT_EQ(e.x, 3.0);
+  EXPECT_EQ(e.y, 5.0);
+  // Against brute force on a random grid.
+  Grid r(17, 13);
+  Xoshiro256 rng(4);
+  for (int y = 0; y < 13; ++y)
+    for (int x = 0; x < 17; ++x) r.set(x, y, rng.uniform() < 0.7 ? 1 : 0);
+  for (int i = 0; i < 500; ++i) {
+    const Point2 p{rng.uniform() * 17.0 - 0.5, rng.uniform() * 13.0 - 0.5};
+    const Point2 q = nearest_free_point(r, p);
+    const int px = static_cast<int>(std::lround(p.x)), py = static_cast<int>(std::lround(p.y));
+    if (r.is_free(px, py)) {
+      EXPECT_EQ(q.x, p.x);
+      continue;
+    }
+    double best = 1e300;
+    for (int y = 0; y < 13; ++y)
+      for (int x = 0; x < 17; ++x)
+        if (r.is_free(x, y)) best = std::fmin(best, std::hypot(x - p.x, y - p.y));
+    EXPECT_TRUE(r.is_free(static_cast<int>(q.x), static_cast<int>(q.y)));
+    EXPECT_NEAR(std::hypot(q.x - p.x, q.y - p.y), best, 1e-12);
+  }
+  Grid full(4, 4, 1.0, {}, 0.0, 1);
+  EXPECT_EQ(nearest_free_point(full, {1.0, 1.0}).x, 1.0);  // no free cell: unchanged
+  EXPECT_EQ(nearest_free_point(g, {-3.0, 40.0}).y, 40.0);  // outside the grid: unchanged
+}
+
+TEST(HhoRepair, DecodedWaypointsAreFree) {
+  // Offsets are decoded through the repair, so every initial waypoint lies in a free cell; without it some don't.
+  Grid g = comb_map();
+  for (bool repair : {false, true}) {
+    HhoParams prm = small(3);
+    prm.encoding = HhoEncoding::Offsets;
+    prm.iterations = 1;
+    prm.repair = repair;
+    HhoPlanner p(prm);
+    p.plan(g, {1, 1}, {18, 18});
+    const auto& v = p.initial_population();
+    int blocked = 0;
+    for (std::size_t j = 0; j < v.size(); j += 2)
+      blocked += !g.is_free(static_cast<int>(std::lround(v[j])), static_cast<int>(std::lround(v[j + 1])));
+    if (repair)
+      EXPECT_EQ(blocked, 0);
+    else
+      EXPECT_GT(blocked, 0);
+  }
+}
+
+TEST(HhoPlanner, AdditionsValidated) {
+  for (auto f : {+[](HhoParams& x) { x.corridor_cells = 0; }, +[](HhoParams& x) { x.guide = static_cast<HhoGuide>(5); },
+                 +[](HhoParams& x) { x.waypoints_max = 3; },  // below waypoints = 4
+                 +[](HhoParams& x) { x.waypoints_max = -1; }}) {
+    HhoParams b = small();
+    f(b);
+    const Validation v = b.validate();
+    EXPECT_EQ(v.status, Status::InvalidArgument);
+  }
+  HhoParams b = small();
+  b.waypoints_max = 3;
+  EXPECT_STREQ(b.validate().field, "waypoints_max");
+  b = small();
+  b.corridor_cells = 0;
+  EXPECT_STREQ(b.validate().field, "corridor_cells");
+  b = small();
+  b.waypoints_max = 4;  // == waypoints: allowed (no growth)
+  EXPECT_TRUE(b.validate().ok());
+}

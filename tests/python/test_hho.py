@@ -114,6 +114,8 @@ def test_bad_endpoints_give_status():
     ({"sort_waypoints": 1}, TypeError), ({"length_penalty": -0.5}, ValueError),
     ({"length_penalty": float("inf")}, ValueError), ({"encoding": "polar"}, ValueError),
     ({"init": "astar"}, ValueError), ({"init_spread": -1.0}, ValueError), ({"keep_feasible": "yes"}, TypeError),
+    ({"guide": "astar"}, ValueError), ({"corridor_cells": 0}, ValueError), ({"corridor_cells": 1.5}, TypeError),
+    ({"repair": 1}, TypeError), ({"waypoints_max": 3}, ValueError), ({"waypoints_max": -1}, ValueError),
 ])
 def test_bad_params(kw, exc):
     with pytest.raises(exc, match=next(iter(kw))):
@@ -217,3 +219,57 @@ def test_keep_feasible_post_check():
 def test_repr_mentions_new_options():
     text = repr(gridnav.HHO(encoding="offsets", init="line"))
     assert "encoding='offsets'" in text and "init='line'" in text
+
+
+# ---- additions to the paper's HHO (docs/hho.md, "Strengthened HHO") --------------------------------------
+
+
+def test_guided_on_block_maps_collision_free_and_reproducible():
+    """The strengthened HHO on tuning maps of the block family at 50 % (not the report's maps): a collision-free path
+    (checked by dense sampling), K between 10 and 40, reproducible; the faithful HHO fails on the same map."""
+    from gridnav.experiments.density_maps import GOAL_CELL, START_CELL, density_map
+    from gridnav.hho import GUIDE_ADDITIONS, TUNED_PARAMS_BY_FAMILY
+
+    kw = {**TUNED_PARAMS_BY_FAMILY["blocks"], **GUIDE_ADDITIONS}
+    for j in (1000, 1001, 1002):
+        g = density_map(0.5, j, "blocks").grid
+        h = gridnav.HHO(seed=j - 1000, **kw)
+        r = h.plan(g, START_CELL, GOAL_CELL)
+        assert r.found, r.message
+        assert dense_check(g, r.path) and segments_free(g, r.path)
+        assert 10 <= h.waypoints_used <= 40 and r.path.shape == (h.waypoints_used + 2, 2)
+        guide = h.guide
+        assert guide.shape[1] == 2 and tuple(guide[0]) == START_CELL and tuple(guide[-1]) == GOAL_CELL
+        np.testing.assert_array_equal(guide, gridnav.AStar().plan(g, START_CELL, GOAL_CELL).path)
+        again = gridnav.HHO(seed=j - 1000, **kw).plan(g, START_CELL, GOAL_CELL)
+        assert np.array_equal(again.path, r.path) and again.expansions == r.expansions
+    faithful = gridnav.HHO(seed=0, **TUNED_PARAMS_BY_FAMILY["blocks"])
+    assert not faithful.plan(density_map(0.5, 1000, "blocks").grid, START_CELL, GOAL_CELL).found
+    assert faithful.guide.shape == (2, 2)  # the line guide: the start-goal segment
+
+
+def test_registry_guided_is_tuned_plus_additions():
+    from gridnav import registry
+    from gridnav.hho import GUIDE_ADDITIONS, GUIDED_PARAMS, TUNED_PARAMS
+
+    assert GUIDED_PARAMS == {**TUNED_PARAMS, **GUIDE_ADDITIONS}
+    p = registry.make_planner("hho-guided", seed=3).params
+    assert p.guide == _core.HhoGuide.CORRIDOR and p.corridor_cells == 1 and p.waypoints_max == 40 and p.seed == 3
+    assert registry.make_planner("hho").params.guide == _core.HhoGuide.LINE  # the paper's baseline stays unguided
+    assert "guide='corridor'" in repr(registry.make_planner("hho-guided"))
+
+
+def test_nearest_free_point_against_brute_force():
+    rng = np.random.default_rng(5)
+    occ = rng.random((9, 14)) < 0.75
+    g = gridnav.Grid(occ)
+    free = np.argwhere(~occ)  # (y, x)
+    for _ in range(300):
+        x, y = rng.uniform(-0.5, 13.5), rng.uniform(-0.5, 8.5)
+        qx, qy = _core.nearest_free_point(g, x, y)
+        cx, cy = int(np.floor(x + 0.5)), int(np.floor(y + 0.5))
+        if not occ[min(cy, 8), min(cx, 13)]:
+            assert (qx, qy) == (x, y)
+            continue
+        best = np.hypot(free[:, 1] - x, free[:, 0] - y).min()
+        assert not occ[int(qy), int(qx)] and math.hypot(qx - x, qy - y) == pytest.approx(best, abs=1e-12)
