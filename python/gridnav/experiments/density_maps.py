@@ -58,8 +58,72 @@ def _draw_iid(rng: np.random.Generator, density: float, width: int, height: int)
 
 
 IID = MapFamily("iid", "i.i.d. Bernoulli(d) cells", 0, _draw_iid)
-#: Registered families, by name.
-FAMILIES: Mapping[str, MapFamily] = MappingProxyType({f.name: f for f in (IID,)})
+
+#: Block family: side lengths of a block, cells (= m), each drawn uniformly and independently.
+BLOCK_SIDES_CELLS: Tuple[int, ...] = (1, 2, 3)
+#: Block family: cells within this Chebyshev distance of the start or goal cell are kept free (a 3 x 3 area).
+BLOCK_KEEP_FREE_CELLS = 1
+#: Block family: candidate blocks per draw before the draw is given up (the densest draws need ~600).
+BLOCK_MAX_CANDIDATES = 20_000
+
+
+def _keep_free(width: int, height: int) -> np.ndarray:
+    """Cells the block family never covers: the start and goal areas (bool [y, x])."""
+    keep = np.zeros((height, width), dtype=bool)
+    r = BLOCK_KEEP_FREE_CELLS
+    for x, y in (START_CELL, GOAL_CELL):
+        keep[max(0, y - r):y + r + 1, max(0, x - r):x + r + 1] = True
+    return keep
+
+
+def place_blocks(rng: np.random.Generator, density: float, width: int, height: int) -> Tuple[np.ndarray, np.ndarray]:
+    """The block family's generator: (occupancy bool [y, x], obstacle id per cell int32 [y, x], 0 = free).
+
+    Axis-aligned blocks of w x h cells, w and h drawn uniformly and independently from BLOCK_SIDES_CELLS, lower
+    corner uniform so the block lies inside the map, until exactly round(d * W * H) cells are blocked. A candidate
+    block is rejected when it covers a cell of the start or goal area (_keep_free), when it would exceed the target
+    count, or when it overlaps or touches (8-neighbourhood) two different obstacles: an obstacle is the union of the
+    blocks placed on or next to it, and obstacles never merge, so two obstacles always keep a free cell between
+    them. The no-merge rule is what keeps most dense draws passable: without it, only 13 % of the 50 % draws
+    connect start and goal (docs/reproduce.md). A draw that has not reached the target after BLOCK_MAX_CANDIDATES
+    candidates comes back fully blocked (no path: the next draw is taken; it has not happened on the report's or
+    the tuning maps, whose densest draws need about 600 candidates).
+    """
+    occ = np.zeros((height, width), dtype=bool)
+    ids = np.zeros((height, width), dtype=np.int32)
+    keep = _keep_free(width, height)
+    target, blocked, next_id = int(round(density * width * height)), 0, 0
+    sides = np.asarray(BLOCK_SIDES_CELLS)
+    for _ in range(BLOCK_MAX_CANDIDATES):
+        if blocked == target:
+            return occ, ids
+        w, h = (int(v) for v in rng.choice(sides, 2))
+        x, y = int(rng.integers(0, width - w + 1)), int(rng.integers(0, height - h + 1))
+        if keep[y:y + h, x:x + w].any():
+            continue
+        near = ids[max(0, y - 1):y + h + 1, max(0, x - 1):x + w + 1]
+        touched = np.unique(near[near > 0])
+        added = int(np.count_nonzero(~occ[y:y + h, x:x + w]))
+        if touched.size > 1 or blocked + added > target:
+            continue
+        if touched.size == 0:
+            next_id += 1
+        occ[y:y + h, x:x + w] = True
+        ids[y:y + h, x:x + w] = touched[0] if touched.size else next_id
+        blocked += added
+    if blocked == target:
+        return occ, ids
+    return np.ones((height, width), dtype=bool), np.ones((height, width), dtype=np.int32)
+
+
+def _draw_blocks(rng: np.random.Generator, density: float, width: int, height: int) -> np.ndarray:
+    return place_blocks(rng, density, width, height)[0]
+
+
+BLOCKS = MapFamily("blocks", "axis-aligned 1-3 m blocks that never merge, start/goal areas free", 10**12,
+                   _draw_blocks)
+#: Registered families, by name, in report order.
+FAMILIES: Mapping[str, MapFamily] = MappingProxyType({f.name: f for f in (IID, BLOCKS)})
 
 
 class DensityMap(NamedTuple):
@@ -96,5 +160,5 @@ def start_pose() -> Tuple[float, float, float]:
     return (sx, sy, math.atan2(gy - sy, gx - sx))
 
 
-__all__ = ["DENSITIES", "FAMILIES", "GOAL_CELL", "IID", "START_CELL", "TIME_LIMIT_S", "DensityMap", "MapFamily",
-           "density_map", "map_seed", "start_pose"]
+__all__ = ["BLOCKS", "DENSITIES", "FAMILIES", "GOAL_CELL", "IID", "START_CELL", "TIME_LIMIT_S", "DensityMap", "MapFamily",
+           "density_map", "map_seed", "place_blocks", "start_pose"]
