@@ -72,6 +72,12 @@ def _hho(**kw: Any) -> Any:
     return HHO(**{**TUNED_PARAMS, **kw})
 
 
+def _hho_guided(**kw: Any) -> Any:
+    from .hho import GUIDED_PARAMS, HHO
+
+    return HHO(**{**GUIDED_PARAMS, **kw})
+
+
 _PLANNERS: Tuple[PlannerSpec, ...] = (
     PlannerSpec("astar", "A* (8-neighbour)", "classic 8-neighbour A*, octile h, no corner cutting", _astar, True),
     PlannerSpec("astar24", "24-neighbour A*", "A* over the 5 x 5 block, long moves checked against every swept "
@@ -81,6 +87,9 @@ _PLANNERS: Tuple[PlannerSpec, ...] = (
                 "concave penalty sigma", _improved, False),
     PlannerSpec("hho", "HHO", "Harris Hawks Optimization over waypoints (tuned encoding, docs/hho.md), seeded",
                 _hho, False),
+    PlannerSpec("hho-guided", "Strengthened HHO", "HHO with additions that are not the paper's: "
+                "offsets along the 8-neighbour grid path, more waypoints after a failed search (docs/hho.md)",
+                _hho_guided, False),
 )
 
 _METHODS: Tuple[MethodSpec, ...] = (

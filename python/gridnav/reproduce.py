@@ -42,6 +42,7 @@ class Table:
     rows: List[Dict[str, Any]]     # ours
     paper_rows: List[Dict[str, Any]] = field(default_factory=list)
     paragraph: str = ""            # which claims hold on our runs
+    source_column: bool = True     # False: a side-by-side table whose column names say each value's source
 
 
 @dataclass
@@ -86,22 +87,25 @@ def fmt(v: Any) -> str:
 
 
 def _markdown_table(t: Table) -> str:
-    cols = ["source"] + t.columns
+    src_col = ["source"] if t.source_column else []
+    cols = src_col + t.columns
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
         for r in rows:
-            lines.append("| " + " | ".join([src] + [fmt(r.get(c)) for c in t.columns]) + " |")
+            lines.append("| " + " | ".join(([src] if src_col else []) + [fmt(r.get(c)) for c in t.columns]) + " |")
     return "\n".join(lines)
 
 
 def _write_csv(t: Table, out: Path) -> Path:
     path = out / f"{t.name}.csv"
+    src_col = ["source"] if t.source_column else []
     with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["source"] + t.columns)
+        w = csv.DictWriter(f, fieldnames=src_col + t.columns)
         w.writeheader()
         for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
             for r in rows:
-                w.writerow({"source": src, **{c: ("" if r.get(c) is None else r.get(c)) for c in t.columns}})
+                w.writerow({**({"source": src} if src_col else {}),
+                            **{c: ("" if r.get(c) is None else r.get(c)) for c in t.columns}})
     return path
 
 
@@ -115,7 +119,13 @@ def write_report(sections: Sequence[Section], out: Path, header: str) -> Path:
             _write_csv(t, out)
             parts.append(f"### {t.title}\n")
             parts.append(_markdown_table(t) + "\n")
-            parts.append(f"CSV: [`{t.name}.csv`]({t.name}.csv). Rows labelled `paper` are the paper's numbers.\n")
+            if t.source_column:
+                note = "Rows labelled `paper` are the paper's numbers."
+            elif any(c.startswith("paper_") for c in t.columns):
+                note = "Columns named `paper_*` are the paper's numbers, the others ours."
+            else:
+                note = "All values are ours (the paper has no such numbers)."
+            parts.append(f"CSV: [`{t.name}.csv`]({t.name}.csv). {note}\n")
             if t.paragraph:
                 parts.append(t.paragraph.strip() + "\n")
         for fig in s.figures:

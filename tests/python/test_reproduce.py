@@ -49,6 +49,9 @@ def test_report_tables_numeric(quick_report):
     tables = _tables(md)
     assert len(tables) >= 2
     for header, rows in tables:
+        if header[0] != "source":  # a side-by-side table (its column names say each value's source)
+            assert rows and all(len(r) == len(header) for r in rows)
+            continue
         ours = [r for r in rows if r[0] == "ours"]
         paper = [r for r in rows if r[0] == "paper"]
         assert ours
@@ -71,15 +74,25 @@ def test_report_tables_numeric(quick_report):
         assert (quick_report / fig).stat().st_size > 1000
 
 
+SIDE_BY_SIDE = {"dwa_density_families", "dwa_density_maps"}
+
+
 def test_csvs_parse(quick_report):
     files = sorted(quick_report.glob("*.csv"))
-    assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "dwa_dynamic", "improved_astar_table"}
+    assert {f.stem for f in files} >= {"dwa_static", "dwa_density", "dwa_density_blocks", "dwa_dynamic",
+                                       "improved_astar_table"} | SIDE_BY_SIDE
     for f in files:
         rows = list(csv.DictReader(f.open()))
+        if f.stem in SIDE_BY_SIDE:
+            assert "source" not in rows[0]
+            continue
         assert {r["source"] for r in rows} == ({"ours"} if f.stem == "dwa_dynamic" else {"ours", "paper"})
         if f.stem.startswith("dwa_"):
             keys = {r["registry"] for r in rows if r["source"] == "ours"}
+            density = {"planner:hho", "planner:hho-guided", "method:optimized-dwa", "method:dwa",
+                       "planner:improved-astar"}
             assert keys == ({"method:optimized-dwa", "method:dwa", "method:hho"} if f.stem == "dwa_dynamic" else
+                            density if f.stem.startswith("dwa_density") else
                             {"planner:hho", "method:optimized-dwa", "method:dwa", "planner:improved-astar"})
         for r in rows:
             if r["source"] == "ours":
@@ -191,20 +204,30 @@ def test_figures_draw_start_and_goal_where_the_robot_starts():
     assert marks["start"] == (1.5, 19.5) and marks["goal"] == (19.5, 1.5)
 
 
-def _density_results(od_len, hho_len, hho_ok):
-    """Synthetic run_item results of dwa_density: optimised DWA and HHO lengths per density (None = failed)."""
+def _density_results(od_len, hho_len, hho_ok, family="iid", hho_success=None):
+    """Synthetic run_item results of dwa_density: optimised DWA and HHO lengths per density (None = failed).
+    ``hho_success``: per density, the fraction of 10 maps on which HHO succeeds (instead of hho_ok on one map)."""
     from gridnav.experiments import dwa_density as dd
 
-    results = []
-    for d, a, b, ok in zip(dd.DENSITIES, od_len, hho_len, hho_ok):
-        rows = []
-        for e in dd.ENTRIES:
-            length = {"method:optimized-dwa": a, "planner:hho": b}.get(e.key, 30.0)
-            success = ok if e.key == "planner:hho" else True
-            rows.append({"entry": e.key, "method": e.name, "success": success, "turns": 5,
-                         "length_m": length if success else float("nan"), "time_s": 0.1})
-        results.append({"density": d, "index": 0, "draws": 2, "rows": rows})
-    return [{"density": d, "index": 0} for d in dd.DENSITIES], results
+    results, items = [], []
+    for k, (d, a, b, ok) in enumerate(zip(dd.DENSITIES, od_len, hho_len, hho_ok)):
+        n = 1 if hho_success is None else 10
+        for j in range(n):
+            success_hho = ok if hho_success is None else j < round(10 * hho_success[k])
+            rows = []
+            for e in dd.ENTRIES:
+                length = {"method:optimized-dwa": a, "planner:hho": b}.get(e.key, 30.0)
+                success = success_hho if e.key == "planner:hho" else True
+                rows.append({"entry": e.key, "method": e.name, "success": success, "turns": 5,
+                             "length_m": length if success else float("nan"), "time_s": 0.1})
+            results.append({"family": family, "density": d, "index": j, "draws": 2, "rows": rows, "blocked": 100,
+                            "monotone": True})
+            items.append({"family": family, "density": d, "index": j})
+    return items, results
+
+
+def _table(section, name):
+    return next(t for t in section.tables if t.name == name)
 
 
 def test_density_paragraph_says_per_density_what_holds(tmp_path):
@@ -213,14 +236,41 @@ def test_density_paragraph_says_per_density_what_holds(tmp_path):
     from gridnav.experiments import dwa_density as dd
 
     items, results = _density_results((26.6, 30.0, 34.0), (27.0, 29.0, 0.0), (True, True, False))
-    para = dd.reduce(items, results, tmp_path, True).tables[0].paragraph
+    para = _table(dd.reduce(items, results, tmp_path, True), "dwa_density").paragraph
     shorter = para.split("its paths are shorter than HHO's")[1].split(" (m, over")[0]
     assert shorter == (" holds at 10 % (26.60 vs 27.00), does not hold at 30 % (30.00 vs 29.00), "
                        "cannot be checked at 50 % (34.00 vs n/a)")
     assert "succeeds at least as often as HHO holds at every density" in para
     items, results = _density_results((26.6, 28.0, 34.0), (27.0, 29.0, 35.0), (True, True, True))
-    para = dd.reduce(items, results, tmp_path, True).tables[0].paragraph
+    para = _table(dd.reduce(items, results, tmp_path, True), "dwa_density").paragraph
     assert "shorter than HHO's holds at every density (10 %: 26.60 vs 27.00; 30 %: 28.00 vs 29.00; " in para
+
+
+def test_density_families_side_by_side_and_hho_levels(tmp_path):
+    """Issue 15: both families side by side with the paper's rows; the paragraph names the family nearer the
+    paper's success figures, and each family's paragraph says plainly whether HHO reaches 95 / 85 %."""
+    from gridnav.experiments import dwa_density as dd
+
+    lens = ((26.6, 30.0, 34.0), (27.0, 29.0, 35.0), (True, True, True))
+    i1, r1 = _density_results(*lens, family="iid", hho_success=(0.8, 0.0, 0.0))
+    i2, r2 = _density_results(*lens, family="blocks", hho_success=(1.0, 1.0, 0.9))
+    sec = dd.reduce(i1 + i2, r1 + r2, tmp_path, True)
+    assert [t.name for t in sec.tables] == ["dwa_density_families", "dwa_density_maps", "dwa_density",
+                                            "dwa_density_blocks"]
+    side = _table(sec, "dwa_density_families")
+    assert not side.source_column and not side.paper_rows
+    hho30 = next(r for r in side.rows if r["density_pct"] == 30 and r["registry"] == "planner:hho")
+    assert (hho30["paper_success_pct"], hho30["iid_success_pct"], hho30["blocks_success_pct"]) == (95, 0.0, 100.0)
+    guided = next(r for r in side.rows if r["registry"] == "planner:hho-guided")
+    assert guided["paper_success_pct"] is None  # the paper has no strengthened HHO
+    assert "On success, `blocks` is nearer the paper's figures" in side.paragraph
+    iid = _table(sec, "dwa_density").paragraph
+    assert "does NOT reach the paper's levels at 30 % and 50 % (0.00 vs 95 %, 0.00 vs 85 %)" in iid
+    blocks = _table(sec, "dwa_density_blocks").paragraph
+    assert "reaches the paper's levels (95 / 85 % at 30 / 50 %)" in blocks
+    maps = _table(sec, "dwa_density_maps")
+    assert {(r["family"], r["draws_with_path_pct"]) for r in maps.rows} == {("iid", 50.0), ("blocks", 50.0)}
+    assert "Maps per density: `iid` 10, `blocks` 10" in sec.parameters
 
 
 def test_rows_name_planner_or_method():
@@ -268,13 +318,65 @@ def test_density_map_arguments_checked():
     from gridnav.experiments.density_maps import density_map, map_seed
 
     with pytest.raises(ValueError, match="family"):
-        density_map(0.3, 0, family="blocks")
+        density_map(0.3, 0, family="rooms")
     with pytest.raises(ValueError, match="density"):
         density_map(1.5, 0)
     with pytest.raises(ValueError, match="index"):
         density_map(0.3, -1)
-    # the report's seeding, kept: density 30 %, map 2, draw 5
+    # the report's seeding, kept: density 30 %, map 2, draw 5; the block family's seeds are offset by 10^12
     assert map_seed(0.3, 2, 5) == 30 * 10**9 + 2 * 10**6 + 5
+    assert map_seed(0.3, 2, 5, "blocks") == 10**12 + 30 * 10**9 + 2 * 10**6 + 5
+
+
+def test_block_family_maps():
+    """Issue 15: the block family hits the density exactly, keeps the start and goal areas free, and at 50 % most
+    draws still connect start and goal."""
+    import gridnav
+    from gridnav.experiments.density_maps import FAMILIES, GOAL_CELL, START_CELL, density_map, map_seed
+
+    draws = 0
+    for j in range(12):
+        g, seed, k = density_map(0.5, j, "blocks")
+        draws += k
+        assert g == density_map(0.5, j, "blocks").grid and seed == map_seed(0.5, j, k - 1, "blocks")
+        occ = ~np.asarray(g.free)
+        assert occ.sum() == 200  # exactly round(0.5 * 400)
+        for x, y in (START_CELL, GOAL_CELL):
+            assert not occ[max(0, y - 1):y + 2, max(0, x - 1):x + 2].any()
+        assert gridnav.AStar().plan(g, START_CELL, GOAL_CELL).found
+    assert 12 / draws >= 0.5
+    # a fixed draw is reproducible and differs from the i.i.d. family's draw of the same seed base
+    a = FAMILIES["blocks"].draw(np.random.default_rng(7), 0.3, 20, 20)
+    b = FAMILIES["blocks"].draw(np.random.default_rng(7), 0.3, 20, 20)
+    assert np.array_equal(a, b) and a.sum() == 120 and not np.array_equal(a, FAMILIES["iid"].draw(
+        np.random.default_rng(7), 0.3, 20, 20))
+
+
+def test_block_obstacles_never_merge():
+    """Each obstacle the generator made is one 8-connected component of the map, and no component holds two of
+    them: two obstacles always keep a free cell between them (the rule that keeps dense maps passable)."""
+    from scipy import ndimage
+
+    from gridnav.experiments.density_maps import place_blocks
+
+    for seed in range(20):
+        occ, ids = place_blocks(np.random.default_rng(seed), 0.5, 20, 20)
+        assert np.array_equal(occ, ids > 0) and occ.sum() == 200
+        lab, n = ndimage.label(occ, structure=np.ones((3, 3)))
+        assert n == len(np.unique(ids[ids > 0]))
+        for i in range(1, n + 1):
+            assert len(np.unique(ids[lab == i])) == 1
+
+
+def test_monotone_path_diagnostic():
+    import gridnav
+    from gridnav.experiments.dwa_density import monotone_path
+
+    assert monotone_path(gridnav.Grid(np.zeros((20, 20), dtype=bool)))
+    occ = np.zeros((20, 20), dtype=bool)
+    occ[4:20, 5] = occ[0:16, 10] = occ[4:20, 15] = True  # a comb: the only way back and forth across the diagonal
+    g = gridnav.Grid(occ)
+    assert gridnav.AStar().plan(g, (1, 19), (19, 1)).found and not monotone_path(g)
 
 
 def test_done_when_runs_on_the_report_maps():
@@ -286,3 +388,6 @@ def test_done_when_runs_on_the_report_maps():
     assert out[0.3]["maps"] == 2
     assert out[0.3]["draws"] == sum(density_map(0.3, j).draws for j in range(2))
     assert out[0.3]["dwa"]["reasons"] == {"timeout": 2}  # the time limit is a parameter (1 s: no run arrives)
+    blocks = dwa_density.run(n_maps=1, densities=(0.5,), n_obstacles=0, methods=("dwa",), max_time_s=1.0,
+                             family="blocks")
+    assert blocks[0.5]["draws"] == density_map(0.5, 0, "blocks").draws

@@ -16,17 +16,19 @@ from typing import Any, Dict, List, Optional, Sequence
 import numpy as np
 
 from .. import registry
-from ..hho import TUNED_PARAMS
+from ..hho import GUIDED_PARAMS, TUNED_PARAMS
 
 #: The HHO set-up of every experiment (docs/hho.md, "Tuning"): ``registry.make_planner("hho")`` and
 #: ``simulate(method="hho")`` use it; named here for the reports' parameter texts.
 HHO_PARAMS: Dict[str, Any] = dict(TUNED_PARAMS)
+#: The strengthened HHO of the density sweep (``registry.make_planner("hho-guided")``, docs/hho.md).
+HHO_GUIDED_PARAMS: Dict[str, Any] = dict(GUIDED_PARAMS)
 
 #: Simulated time limit of every DWA run (s): a run that has not reached the goal by then fails.
 TIME_LIMIT_S = 200.0
 
 #: Plot colour per registry name (planner or method of that name share it).
-COLORS = {"hho": "tab:orange", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
+COLORS = {"hho": "tab:orange", "hho-guided": "tab:brown", "improved-astar": "tab:blue", "optimized-dwa": "tab:green", "dwa": "tab:red"}
 
 
 @dataclass(frozen=True)
@@ -60,8 +62,11 @@ def label(entry: Entry) -> str:
     """The table label of an entry, from the registry's label (presentation only; the `registry` column of every
     table names the entry exactly). A planner's label says it ran alone, HHO's gives its number of waypoints."""
     k = f"K = {HHO_PARAMS['waypoints']} waypoints"
+    ks = {"hho": k, "hho-guided": f"K = {HHO_GUIDED_PARAMS['waypoints']}..{HHO_GUIDED_PARAMS['waypoints_max']} "
+                                  f"waypoints, grid-path guide"}
     if entry.kind == "planner":
-        return f"{registry.planner(entry.name).label} (planner alone{', ' + k if entry.name == 'hho' else ''})"
+        extra = f", {ks[entry.name]}" if entry.name in ks else ""
+        return f"{registry.planner(entry.name).label} (planner alone{extra})"
     text = registry.method(entry.name).label
     return f"{text} ({k})" if entry.name == "hho" else text
 
@@ -71,17 +76,20 @@ def cell_centre_m(cell: Sequence[int], resolution: float) -> tuple:
     return ((cell[0] + 0.5) * resolution, (cell[1] + 0.5) * resolution)
 
 
-def run_entry(entry: Entry, grid, start, goal, seed: int, resolution: float, **simulate_kw: Any) -> Dict[str, Any]:
-    """One run of an entry between two cells, as a row (see :func:`plan_row` and :func:`simulate_row`)."""
+def run_entry(entry: Entry, grid, start, goal, seed: int, resolution: float,
+              planner_kw: Optional[Dict[str, Any]] = None, **simulate_kw: Any) -> Dict[str, Any]:
+    """One run of an entry between two cells, as a row (see :func:`plan_row` and :func:`simulate_row`);
+    ``planner_kw`` go to a planner entry's class (e.g. a map family's HHO parameters)."""
     if entry.kind == "method":
         return simulate_row(entry, grid, start, goal, seed, resolution, **simulate_kw)
-    return plan_row(entry, grid, start, goal, seed, resolution)
+    return plan_row(entry, grid, start, goal, seed, resolution, **(planner_kw or {}))
 
 
-def plan_row(entry: Entry, grid, start, goal, seed: int, resolution: float) -> Dict[str, Any]:
-    """A registry planner alone: search nodes, length (m), turns, path nodes, time (s). HHO gets ``seed``."""
-    kwargs = {"seed": seed} if entry.name == "hho" else {}
-    r = registry.make_planner(entry.name, **kwargs).plan(grid, start, goal)
+def plan_row(entry: Entry, grid, start, goal, seed: int, resolution: float, **planner_kw: Any) -> Dict[str, Any]:
+    """A registry planner alone: search nodes, length (m), turns, path nodes, time (s). HHO (either) gets ``seed``;
+    ``planner_kw`` go to the planner's class."""
+    kwargs = {"seed": seed} if entry.name.startswith("hho") else {}
+    r = registry.make_planner(entry.name, **planner_kw, **kwargs).plan(grid, start, goal)
     return {"method": entry.name, "entry": entry.key, "seed": seed, "success": bool(r.found),
             "search_nodes": int(r.expansions), "length_m": r.length * resolution if r.found else float("nan"),
             "turns": int(r.turns) if r.found else float("nan"),
