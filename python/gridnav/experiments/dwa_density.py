@@ -19,7 +19,7 @@ import numpy as np
 
 from .._validate import check_int
 from ..dwa import DWAConfig
-from ..reproduce import Experiment, Section, Table, fmt
+from ..reproduce import Experiment, Figure, Section, Table, fmt
 from ..runner import run_items
 from ..hho import GUIDE_ADDITIONS, TUNED_PARAMS_BY_FAMILY
 from .common import TIME_LIMIT_S, Entry, by_entry, label, nanmean, run_entry, success_pct
@@ -308,6 +308,47 @@ def _draws_rows(by_fam: Dict[str, List[Dict[str, Any]]]) -> Tuple[List[Dict[str,
     return rows, diag
 
 
+def maps_figure(out: Path, families: Sequence[str], index: int = 0) -> Figure:
+    """Map ``index`` of each family at each density with the paths of HHO (faithful: its best polyline, dashed when
+    it collides), the strengthened HHO and the improved A* (run seed = the index, as in the table)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .common import COLORS
+    from .. import registry
+
+    fig, axes = plt.subplots(len(families), len(DENSITIES), figsize=(3.2 * len(DENSITIES), 3.3 * len(families)),
+                             squeeze=False)
+    for r, fam in enumerate(families):
+        for c, d in enumerate(DENSITIES):
+            ax = axes[r][c]
+            g = density_map(d, index, fam).grid
+            ax.imshow(g.occupied, cmap="gray_r", origin="lower", extent=(0, 20, 0, 20), interpolation="nearest")
+            for e in (HHO, HHO_GUIDED, IMPROVED):
+                planner = registry.make_planner(e.name, **hho_params(fam, e),
+                                                **({"seed": index} if e.name.startswith("hho") else {}))
+                res = planner.plan(g, START_CELL, GOAL_CELL)
+                path = np.asarray(res.path if res.found else getattr(planner, "best_polyline", []), dtype=float)
+                if path.size:
+                    ok = "" if res.found else " (collides)"
+                    ax.plot(path[:, 0] + 0.5, path[:, 1] + 0.5, "-" if res.found else "--", lw=1.4,
+                            color=COLORS.get(e.name, "k"), label=f"{registry.planner(e.name).label}{ok}")
+            ax.plot(START_CELL[0] + 0.5, START_CELL[1] + 0.5, "go", ms=6)
+            ax.plot(GOAL_CELL[0] + 0.5, GOAL_CELL[1] + 0.5, "r*", ms=9)
+            ax.set_title(f"{fam}, {int(round(d * 100))} %, map {index}", fontsize=8)
+            ax.set_xticks([])
+            ax.set_yticks([])
+            ax.legend(loc="lower left", fontsize=5.5, framealpha=0.85)
+    name = "dwa_density_maps.png"
+    fig.tight_layout()
+    fig.savefig(Path(out) / name, dpi=110)
+    plt.close(fig)
+    return Figure(name, f"Map {index} of each family at 10 / 30 / 50 % with the paths of HHO (faithful; dashed: its "
+                        f"best polyline when it collides), the strengthened HHO and the improved A*")
+
+
 def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bool) -> Section:
     """The side-by-side table of both families, the maps table, and one table per family (ours beside the paper's)
     with its paragraph."""
@@ -338,7 +379,8 @@ def reduce(items: List[Any], results: List[Dict[str, Any]], out: Path, quick: bo
                  "encoding can follow). The paper gives neither its generator nor these fractions.",
                  source_column=False)
     n = {f: len(rs) // len(DENSITIES) for f, rs in by_fam.items()}
-    return Section("Optimised-DWA paper: obstacle-density sweep", [side, maps] + tables, [], _parameters(n, diag))
+    return Section("Optimised-DWA paper: obstacle-density sweep", [side, maps] + tables,
+                   [maps_figure(out, list(by_fam))], _parameters(n, diag))
 
 
 EXPERIMENT = Experiment("dwa_density", "Optimised-DWA paper: obstacle-density sweep (10/30/50 %)", make_items,
