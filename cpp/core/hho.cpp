@@ -198,9 +198,9 @@ void HhoPlanner::build_guide(const Grid& grid) {
     // Interior coarse cells, as the centres of the fine cells they cover; start and goal stay exact.
     if (corridor_result_.status == Status::Success)
       for (std::size_t i = 1; i + 1 < corridor_result_.path.size(); ++i) {
-        const Cell2 q = corridor_result_.path[i];
-        const double x0 = q.x * c, x1 = std::min(w, (q.x + 1) * c) - 1.0;
-        const double y0 = q.y * c, y1 = std::min(h, (q.y + 1) * c) - 1.0;
+        const int qx = static_cast<int>(corridor_result_.path[i].x), qy = static_cast<int>(corridor_result_.path[i].y);
+        const double x0 = qx * c, x1 = std::min(w, (qx + 1) * c) - 1.0;
+        const double y0 = qy * c, y1 = std::min(h, (qy + 1) * c) - 1.0;
         guide_.push_back(Point2{(x0 + x1) / 2.0, (y0 + y1) / 2.0});
       }
   }
