@@ -19,9 +19,9 @@ import numpy as np
 
 from .._validate import check_int
 from ..dwa import DWAConfig
+from ..hho import GUIDE_ADDITIONS, TUNED_PARAMS, TUNED_PARAMS_BY_FAMILY
 from ..reproduce import Experiment, Figure, Section, Table, fmt
 from ..runner import run_items
-from ..hho import GUIDE_ADDITIONS, TUNED_PARAMS_BY_FAMILY
 from .common import TIME_LIMIT_S, Entry, by_entry, label, nanmean, run_entry, success_pct
 from .density_maps import (BLOCK_KEEP_FREE_CELLS, BLOCK_SIDES_CELLS, DENSITIES, FAMILIES, GOAL_CELL, RESOLUTION_M,
                            START_CELL, density_map)
@@ -54,12 +54,13 @@ METRICS = ("success_pct", "length_m", "turns")
 
 
 def hho_params(family: str, entry: Entry) -> Dict[str, Any]:
-    """The HHO parameters of a map family (the faithful setting of that family's tuning study, plus the additions for
-    the strengthened entry); {} for every other entry."""
+    """The HHO parameters of a map family (the faithful setting of that family's tuning study, TUNED_PARAMS for a
+    family without one, plus the additions for the strengthened entry); {} for every other entry."""
+    base = TUNED_PARAMS_BY_FAMILY.get(family, TUNED_PARAMS)
     if entry == HHO:
-        return dict(TUNED_PARAMS_BY_FAMILY[family])
+        return dict(base)
     if entry == HHO_GUIDED:
-        return {**TUNED_PARAMS_BY_FAMILY[family], **GUIDE_ADDITIONS}
+        return {**base, **GUIDE_ADDITIONS}
     return {}
 
 
@@ -173,7 +174,7 @@ def _levels(hho: Per) -> str:
 def _hho_paragraph(fam: str, per: Dict[Entry, Per], diag: Dict[str, Dict[int, float]]) -> str:
     """Faithful and strengthened HHO on one family: levels against the paper's, and what limits them, measured."""
     hho, guided, ast = per[HHO], per[HHO_GUIDED], per[IMPROVED]
-    hp = TUNED_PARAMS_BY_FAMILY[fam]
+    hp = hho_params(fam, HHO)
     succ = [hho[p]["success_pct"] for p in PCTS]
     mono = " / ".join(f"{diag['monotone_pct'][p]:.0f}" for p in PCTS)
     below = all(hho[p]["success_pct"] < diag["monotone_pct"][p] - 10 for p in PCTS if p > 10)
@@ -286,7 +287,7 @@ def _parameters(n: Dict[str, int], diag: Dict[str, Dict[str, Dict[int, float]]])
             f"`blocks`; one set of seeds per family, the same maps for every row); the fraction of draws with a path "
             f"was {'; '.join(f'`{f}` {v} %' for f, v in frac.items())} at 10 / 30 / 50 %. No moving discs (the paper's "
             f"density maps are static). HHO per family (`gridnav.hho.TUNED_PARAMS_BY_FAMILY`, docs/hho.md): "
-            + "; ".join(f"`{f}` {TUNED_PARAMS_BY_FAMILY[f]}" for f in diag)
+            + "; ".join(f"`{f}` {hho_params(f, HHO)}" for f in diag)
             + f"; the strengthened HHO (`planner:hho-guided`, not the paper's HHO) adds {GUIDE_ADDITIONS}; "
             f"seed j on map j. Length and turns are averaged over the successful runs.")
 
@@ -316,8 +317,8 @@ def maps_figure(out: Path, families: Sequence[str], index: int = 0) -> Figure:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .common import COLORS
     from .. import registry
+    from .common import COLORS
 
     fig, axes = plt.subplots(len(families), len(DENSITIES), figsize=(3.2 * len(DENSITIES), 3.3 * len(families)),
                              squeeze=False)
