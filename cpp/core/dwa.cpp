@@ -70,6 +70,40 @@ VelocityWindow dynamic_window(const UnicycleState& s, const DwaLimits& l, double
   return w;
 }
 
+int window_samples(double lo, double hi, int n, double current, double* out) {
+  if (n < 1) n = 1;
+  if (!(hi > lo)) {  // collapsed window (or NaN): one value
+    out[0] = lo;
+    return 1;
+  }
+  int m = 0;
+  for (int i = 0; i < n; ++i) out[m++] = window_sample(lo, hi, i, n);
+  const double tol = kSampleSnap * std::max(1.0, hi - lo);
+  const double special[kMaxExtraSamples] = {0.0, current};
+  bool zero_in = false;
+  for (int k = 0; k < kMaxExtraSamples; ++k) {
+    const double v = special[k];
+    if (!(v >= lo && v <= hi)) continue;
+    if (k == 1 && zero_in && std::fabs(v) <= tol) continue;  // the current command is 0: already there
+    if (k == 0) zero_in = true;
+    int near = 0;
+    for (int i = 1; i < m; ++i)
+      if (std::fabs(out[i] - v) < std::fabs(out[near] - v)) near = i;
+    if (std::fabs(out[near] - v) <= tol) {  // (never the 0 sample: |current| > tol here)
+      out[near] = v;
+      continue;
+    }
+    int pos = m;  // insert in ascending order
+    while (pos > 0 && out[pos - 1] > v) {
+      out[pos] = out[pos - 1];
+      --pos;
+    }
+    out[pos] = v;
+    ++m;
+  }
+  return m;
+}
+
 void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out) {
   // Exact arc: x(t) = x0 + v/w (sin(th0 + w t) - sin th0), y(t) = y0 - v/w (cos(th0 + w t) - cos th0).
   // The heading's sine/cosine advance by one rotation per step (one sincos per candidate).
@@ -115,7 +149,26 @@ double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg) {
 }
 
 namespace {
-bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, double radius, bool unknown_is_free) {
+// clearance_hybrid with the exact window scan replaced by the run-length query when `exact` is given (same value).
+double hybrid_clearance(const Grid& g, const DistanceField& f, const ExactClearance* exact, Point2 p,
+                        double exact_below_m, bool unknown_is_free) {
+  if (exact == nullptr) return clearance_hybrid(g, f, p, exact_below_m, unknown_is_free);
+  const double res = g.resolution();
+  const Point2 q = g.world_to_cell_continuous(p);
+  if (!(q.x >= 0.0 && q.y >= 0.0 && q.x < g.width() && q.y < g.height())) return 0.0;
+  const int ix = static_cast<int>(q.x), iy = static_cast<int>(q.y);
+  const double ox = q.x - ix - 0.5, oy = q.y - iy - 0.5;
+  const double off = std::sqrt(ox * ox + oy * oy) * res;
+  const double lb = f.at(ix, iy) - off - 0.7071067811865476 * res;
+  if (lb >= exact_below_m) {
+    const double border = std::min(std::min(q.x, g.width() - q.x), std::min(q.y, g.height() - q.y)) * res;
+    return std::min(std::max(lb, f.clearance(p)), border);
+  }
+  return exact->clearance_cell(q.x, q.y, exact_below_m + res, distance_upper_bound(f.at(ix, iy), off, res));
+}
+
+bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, const ExactClearance* exact,
+                   double radius, bool unknown_is_free) {
   // Sphere tracing: clearance is 1-Lipschitz, so the next point that could be closer than `radius` is at
   // least (clearance - radius) further; never step more than a quarter cell beyond that bound.
   const double len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
@@ -123,8 +176,8 @@ bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, do
   double s = 0.0;
   while (true) {
     const double t = len > 0.0 ? std::min(s, len) / len : 0.0;
-    const double cl = clearance_hybrid(g, f, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}, radius + f.resolution(),
-                                       unknown_is_free);
+    const double cl = hybrid_clearance(g, f, exact, {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)},
+                                       radius + f.resolution(), unknown_is_free);
     if (cl < radius) return false;
     if (s >= len) return true;
     s += std::max(min_step, cl - radius - 0.25 * f.resolution());
@@ -133,7 +186,8 @@ bool segment_clear(Point2 a, Point2 b, const Grid& g, const DistanceField& f, do
 }  // namespace
 
 Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, const DistanceField& field,
-                      double robot_radius_m, double lookahead_m, bool unknown_is_free, int* segment) {
+                      double robot_radius_m, double lookahead_m, bool unknown_is_free, int* segment,
+                      const ExactClearance* exact) {
   if (n <= 1) {
     if (segment) *segment = 0;
     return n == 1 ? path[0] : pos;
@@ -184,7 +238,7 @@ Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, c
       const double f = len > 0.0 ? s / len : 1.0;
       const Point2 h{p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)};
       if (std::hypot(h.x - pos.x, h.y - pos.y) > lookahead_m) continue;
-      if (segment_clear(pos, h, grid, field, need, unknown_is_free)) {
+      if (segment_clear(pos, h, grid, field, exact, need, unknown_is_free)) {
         best = h;
         best_seg = i;
         found = true;
@@ -225,46 +279,77 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
     const double dist = std::hypot(d.x - ctx.state.x, d.y - ctx.state.y) - d.radius;
     if (dist <= reach + std::hypot(d.vx, d.vy) * c.predict_time) near_.push_back(d);
   }
+  disc_next_.resize(near_.size());
+  near_speed_.resize(near_.size());
+  for (std::size_t i = 0; i < near_.size(); ++i) near_speed_[i] = std::hypot(near_[i].vx, near_[i].vy);
+  if (static_cast<int>(bounds_.size()) < c.steps()) bounds_.resize(static_cast<std::size_t>(c.steps()));
+  field_ = ctx.field->data();
+  grid_width_ = ctx.grid->width();
+  width_m_ = ctx.grid->width();
+  height_m_ = ctx.grid->height();
+  res_ = ctx.grid->resolution();
+  radius_ = c.robot_radius;
+  exact_within_ = c.robot_radius + c.clearance_cap;
   return true;
 }
 
-double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
-  const DwaConfig& c = *ctx_.config;
-  const Grid& g = *ctx_.grid;
-  const double res = g.resolution();
-  double qx, qy;
+inline void ClearanceCritic::static_bounds(double x, double y, StaticBounds* b) const {
   if (axis_aligned_) {
-    qx = (x - ox_) * inv_res_;
-    qy = (y - oy_) * inv_res_;
+    b->qx = (x - ox_) * inv_res_;
+    b->qy = (y - oy_) * inv_res_;
   } else {
-    const Point2 q = g.world_to_cell_continuous({x, y});
-    qx = q.x;
-    qy = q.y;
+    const Point2 q = ctx_.grid->world_to_cell_continuous({x, y});
+    b->qx = q.x;
+    b->qy = q.y;
   }
-  double best;
-  if (!(qx >= 0.0 && qy >= 0.0 && qx < g.width() && qy < g.height())) {
-    best = -c.robot_radius;  // outside the map counts as blocked
-  } else {
-    const int ix = static_cast<int>(qx), iy = static_cast<int>(qy);
-    const double fx = qx - ix - 0.5, fy = qy - iy - 0.5;
-    // Rigorous lower bound of the clearance from the cell's centre distance (exact where it matters).
-    const double lb = ctx_.field->at(ix, iy) - (std::sqrt(fx * fx + fy * fy) + 0.7071067811865476) * res;
-    double st;
-    // Only clearances below clearance_cap change the score (score = cap - min(clearance, cap)) and only
-    // those below 0 reject, so the exact scan is needed only within robot_radius + cap of an obstacle.
-    const double exact_within = c.robot_radius + c.clearance_cap;
-    if (lb >= exact_within) {
-      const double border = std::min(std::min(qx, g.width() - qx), std::min(qy, g.height() - qy)) * res;
-      st = std::min(lb, border);  // the obstacle is farther than exact_within; the border is exact
-    } else {
-      st = clearance_exact_cell(g, qx, qy, exact_within, c.unknown_is_free);  // collision decisions are exact
-    }
-    best = st - c.robot_radius;
+  const double qx = b->qx, qy = b->qy;
+  b->exact = false;
+  if (!(qx >= 0.0 && qy >= 0.0 && qx < width_m_ && qy < height_m_)) {
+    b->lo = b->hi = -radius_;  // outside the map counts as blocked
+    b->exact = true;
+    return;
   }
+  const int ix = static_cast<int>(qx), iy = static_cast<int>(qy);
+  const double fx = qx - ix - 0.5, fy = qy - iy - 0.5;
+  const double off = std::sqrt(fx * fx + fy * fy) * res_;
+  const double d = field_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(grid_width_) + static_cast<std::size_t>(ix)];
+  const double border = std::min(std::min(qx, width_m_ - qx), std::min(qy, height_m_ - qy)) * res_;
+  const double lb = distance_lower_bound(d, off, res_);
+  // Only clearances below clearance_cap change the score (score = cap - min(clearance, cap)) and only
+  // those below 0 reject, so the exact distance is needed only within robot_radius + cap of an obstacle.
+  if (lb >= exact_within_) {
+    b->lo = b->hi = std::min(lb, border) - radius_;  // the obstacle is farther than that; the border is exact
+    b->exact = true;
+    return;
+  }
+  b->upper = distance_upper_bound(d, off, res_);
+  b->lo = std::min(lb, border) - radius_;
+  b->hi = std::min(b->upper, border) - radius_ + 1e-12;  // (rounding: stay an upper bound of the exact value)
+}
+
+double ClearanceCritic::exact_static(const StaticBounds& b, double below) const {
+  // clearance_cell returns min(distance, max_m) exactly, and its scan narrows with max_m.
+  const DwaConfig& c = *ctx_.config;
+  const double within = std::min(c.robot_radius + c.clearance_cap, c.robot_radius + below);
+  if (!(within > 0.0)) return std::min(b.lo, below);  // nothing can be below `below`: b.lo >= -radius
+  const double st = ctx_.exact != nullptr ? ctx_.exact->clearance_cell(b.qx, b.qy, within, b.upper)
+                                          : clearance_exact_cell(*ctx_.grid, b.qx, b.qy, within, c.unknown_is_free);
+  return st - c.robot_radius;
+}
+
+double ClearanceCritic::static_clearance(double x, double y) const {
+  StaticBounds b;
+  static_bounds(x, y, &b);
+  return b.exact ? b.lo : exact_static(b, ctx_.config->clearance_cap);
+}
+
+double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
+  const double r = ctx_.config->robot_radius;
+  double best = static_clearance(x, y);
   const_cast<ClearanceCritic*>(this)->last_static_ = true;
   for (const MovingDisc& d : near_) {
     const double dx = d.x + d.vx * t_s - x, dy = d.y + d.vy * t_s - y;
-    const double cl = std::sqrt(dx * dx + dy * dy) - d.radius - c.robot_radius;
+    const double cl = std::sqrt(dx * dx + dy * dy) - d.radius - r;
     if (cl < best) {
       best = cl;
       const_cast<ClearanceCritic*>(this)->last_static_ = false;
@@ -273,26 +358,143 @@ double ClearanceCritic::clearance_at(double x, double y, double t_s) const {
   return best;
 }
 
+namespace {
+// Next pose index that must be evaluated after pose k, whose clearance exceeds the cap by `slack` (m), when the
+// clearance can drop by at most `rate` (m) per pose: poses k + 1 .. k + floor(slack / rate) stay above the cap.
+inline int next_needed(int k, double slack, double rate, int n) {
+  if (!(slack > 0.0)) return k + 1;
+  if (!(rate > 0.0)) return n;
+  const double m = slack / rate;
+  return m >= static_cast<double>(n) ? n : k + 1 + static_cast<int>(m);
+}
+}  // namespace
+
 double ClearanceCritic::score(const TrajectoryView& t) {
   const DwaConfig& c = *ctx_.config;
-  const double cap = c.clearance_cap;
+  const double cap = c.clearance_cap, r = radius_;
   const double brake = t.v * t.v / (2.0 * c.limits.max_accel) + std::fabs(t.v) * t.dt;
-  double min_cl = cap;
+  // Consecutive poses of the arc are at most |v| dt apart (chord <= arc) and clearance is 1-Lipschitz:
+  // S_k >= S_j - |k - j| |v| dt. kMargin guards the rounding of these bounds.
+  constexpr double kMargin = 1e-9;
+  const double step = std::fabs(t.v) * t.dt;
+  const int nd = static_cast<int>(near_.size());
+  for (int d = 0; d < nd; ++d) disc_next_[d] = 0;
+  if (static_cast<int>(bounds_.size()) < t.size) bounds_.resize(static_cast<std::size_t>(t.size));  // tests only
+  StaticBounds* const bounds = bounds_.data();
+  int static_next = 0;
+  double min_dyn = 1e300;
+  double s_last = -1e300;  // a lower bound of the static clearance at pose k_last (Lipschitz anchor)
+  int k_last = 0;
+  double run_ub = cap;  // upper bound of min(clearance, cap) over the poses seen so far
+  // 1. In pose order: field bounds of the static clearance (lo <= S <= hi), exact disc clearances. The first
+  //    contact decides; a pose whose bounds straddle 0 is resolved exactly (an exact query capped just above
+  //    contact: its scan covers only the cells within the robot radius).
   for (int k = 0; k < t.size; ++k) {
-    const double tk = (k + 1) * t.dt;
-    const double cl = clearance_at(t.poses[k].x, t.poses[k].y, tk);
-    if (cl <= 0.0) {
+    const double x = t.poses[k].x, y = t.poses[k].y;
+    StaticBounds& sb = bounds[k];
+    double lo, hi;
+    bool exact;
+    const bool evaluate = k >= static_next;
+    if (evaluate) {
+      static_bounds(x, y, &sb);
+      lo = sb.lo;
+      hi = sb.hi;
+      exact = sb.exact;
+    } else {
+      lo = hi = 1e300;  // skipped: proven >= the running upper bound of the minimum (see below)
+      exact = true;
+    }
+    double dyn = 1e300;
+    if (nd > 0) {
+      const double tk = (k + 1) * t.dt;
+      for (int d = 0; d < nd; ++d) {
+        if (k < disc_next_[d]) continue;
+        const MovingDisc& m = near_[d];
+        const double dx = m.x + m.vx * tk - x, dy = m.y + m.vy * tk - y;
+        const double dcl = std::sqrt(dx * dx + dy * dy) - m.radius - r;
+        if (dcl < dyn) dyn = dcl;
+        disc_next_[d] = next_needed(k, dcl - cap - kMargin, step + near_speed_[d] * t.dt, t.size);
+      }
+      if (dyn < min_dyn) min_dyn = dyn;
+    }
+    if (!exact) {
+      const double lip = s_last - (k - k_last) * step - kMargin;
+      if (lip > lo) lo = lip;
+      if (lo <= 0.0 && hi > 0.0 && dyn > 0.0) {
+        const double e = exact_static(sb, kContactProbe);
+        if (e < kContactProbe) {
+          lo = hi = e;
+          exact = true;
+        } else {
+          lo = kContactProbe;  // S >= the probe: no contact here
+        }
+        s_last = e;
+        k_last = k;
+      }
+    } else if (lo < 1e299) {
+      s_last = lo;
+      k_last = k;
+    }
+    sb.lo = lo;
+    sb.hi = hi;
+    sb.exact = exact;
+    // The minimum over the rollout is <= run_ub. The next poses' static clearances are >= lo - j |v| dt, so
+    // those that stay >= run_ub can neither be in contact (run_ub > 0 unless a contact ended the loop) nor
+    // hold the minimum: they are skipped (on an exact pose with lo >= cap this is the cap rule).
+    if (hi < run_ub) run_ub = hi;
+    if (dyn < run_ub) run_ub = dyn;
+    if (evaluate) static_next = next_needed(k, lo - run_ub - kMargin, step, t.size);
+    if ((hi < dyn ? hi : dyn) <= 0.0) {  // contact (hi is exact wherever lo <= 0 and no disc is in contact)
       // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
       const double arc = std::fabs(t.v) * (k * t.dt);
       if (arc <= brake || k == 0) {
+        // the same reason as clearance_at(): a moving disc when it is strictly nearer than the static map
+        const double st = exact ? lo : exact_static(sb, cap);
+        last_static_ = !(dyn < st);
         reason_ = last_static_ ? "collision_static" : "collision_moving";
         return -1.0;
       }
       return cap;
     }
-    if (cl < min_cl) min_cl = cl;
   }
-  return cap - min_cl;
+  // 2. No contact: m = min over poses of min(S, discs, cap). Exact values bound it from above (ub); a pose whose
+  //    lower bound (the field's, tightened by the Lipschitz bound from the last exact query) is not below ub
+  //    cannot hold the minimum (branch and bound); any other pose is queried exactly, capped at ub (only a
+  //    value below ub changes m, and the cap narrows the query's scan). The pose with the smallest upper bound
+  //    is queried first, then the others outwards from it.
+  double ub = std::min(cap, min_dyn);
+  int first = -1;
+  for (int k = 0; k < t.size; ++k) {
+    const StaticBounds& sb = bounds_[k];
+    if (sb.exact) {
+      if (sb.lo < ub) ub = sb.lo;
+    } else if (first < 0 || sb.hi < bounds_[first].hi) {
+      first = k;
+    }
+  }
+  if (first < 0 || !(bounds_[first].lo < ub)) return cap - ub;
+  const double s_first = exact_static(bounds_[first], ub);  // min(S, ub): a lower bound of S in any case
+  ub = std::min(ub, s_first);
+  for (int dir = -1; dir <= 1; dir += 2) {
+    double s_prev = s_first;
+    int k_prev = first;
+    for (int k = first + dir; k >= 0 && k < t.size; k += dir) {
+      const StaticBounds& sb = bounds_[k];
+      if (sb.exact) {
+        if (sb.lo < 1e299) {  // (a skipped pose has no value to anchor the Lipschitz bound)
+          s_prev = sb.lo;
+          k_prev = k;
+        }
+        continue;
+      }
+      const double lip = s_prev - std::abs(k - k_prev) * step - kMargin;
+      if (std::max(sb.lo, lip) >= ub) continue;
+      s_prev = exact_static(sb, ub);
+      k_prev = k;
+      if (s_prev < ub) ub = s_prev;
+    }
+  }
+  return cap - ub;
 }
 
 bool VelocityCritic::prepare(const CriticContext& ctx) {
@@ -317,6 +519,7 @@ bool PathDistanceCritic::prepare(const CriticContext& ctx) {
     local_.push_back(ctx.path[0]);
     bound_ = std::hypot(pos.x - ctx.path[0].x, pos.y - ctx.path[0].y) +
              std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time + 1e-9;
+    sort_by_distance(pos);
     return true;
   }
   // Exact pruning: every scored pose lies within R of the robot, so its distance to the path is at most
@@ -364,19 +567,49 @@ bool PathDistanceCritic::prepare(const CriticContext& ctx) {
     ib = end + 1;
   }
   if (local_.empty()) return false;
+  sort_by_distance(pos);
   return true;
+}
+
+void PathDistanceCritic::sort_by_distance(Point2 pos) {
+  // Nearest segment first, so that score() can stop early (ahead_ is free again: reused as scratch).
+  robot_ = pos;
+  const int m = static_cast<int>(local_.size()) / 2;
+  order_.resize(static_cast<std::size_t>(m));
+  seg_d_.resize(static_cast<std::size_t>(m));
+  for (int s = 0; s < m; ++s) {
+    order_[s] = s;
+    seg_d_[s] = std::sqrt(seg_dist2(pos.x, pos.y, local_[2 * s], local_[2 * s + 1]));
+  }
+  std::sort(order_.begin(), order_.end(), [this](int a, int b) { return seg_d_[a] < seg_d_[b]; });
+  ahead_.assign(local_.begin(), local_.end());
+  for (int s = 0; s < m; ++s) {
+    local_[2 * s] = ahead_[2 * order_[s]];
+    local_[2 * s + 1] = ahead_[2 * order_[s] + 1];
+  }
+  for (int s = 0; s < m; ++s) seg_d_[s] = std::sqrt(seg_dist2(pos.x, pos.y, local_[2 * s], local_[2 * s + 1]));
 }
 
 double PathDistanceCritic::score(const TrajectoryView& t) {
   double sum = 0.0;
   const int m = static_cast<int>(local_.size()) / 2;
   for (int j = 1; j <= 5; ++j) {
-    int k = static_cast<int>(std::lround(j * t.size / 5.0)) - 1;
+    // pose at t = j T / 5: index round(j size / 5) - 1 (j size / 5 is never a half-integer)
+    int k = (2 * j * t.size + 5) / 10 - 1;
     k = k < 0 ? 0 : (k >= t.size ? t.size - 1 : k);
     const double px = t.poses[k].x, py = t.poses[k].y;
-    double best = 1e300;
-    for (int s = 0; s < m; ++s) best = std::min(best, seg_dist2(px, py, local_[2 * s], local_[2 * s + 1]));
-    sum += std::sqrt(best);
+    const double rho = std::sqrt((px - robot_.x) * (px - robot_.x) + (py - robot_.y) * (py - robot_.y));
+    double best2 = 1e300, best = 1e300;
+    for (int s = 0; s < m; ++s) {
+      // |p - segment| >= |robot - segment| - |p - robot|: no later (farther) segment can be closer.
+      if (seg_d_[s] - rho > best + 1e-12) break;
+      const double d2 = seg_dist2(px, py, local_[2 * s], local_[2 * s + 1]);
+      if (d2 < best2) {
+        best2 = d2;
+        best = std::sqrt(d2);
+      }
+    }
+    sum += best;
   }
   return sum / 5.0;
 }
@@ -387,7 +620,10 @@ Dwa::Dwa(const DwaConfig& config, bool optimized) : config_(config), optimized_(
   critics_[1] = &clearance_;
   critics_[2] = &velocity_;
   critics_[3] = &path_;
-  const int n = std::max(1, config_.v_samples) * std::max(1, config_.w_samples);
+  const int nv = std::max(1, config_.v_samples) + kMaxExtraSamples, nw = std::max(1, config_.w_samples) + kMaxExtraSamples;
+  const int n = nv * nw;
+  v_axis_.resize(static_cast<std::size_t>(nv));
+  w_axis_.resize(static_cast<std::size_t>(nw));
   const int steps = config_.steps();
   poses_.resize(static_cast<std::size_t>(steps > 0 && steps < 100000 ? steps : 1));
   best_.reserve(poses_.size());
@@ -433,6 +669,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   }
   // 1. Distance field of the static map (recomputed only when the grid content changes).
   if (!field_.matches(grid, config_.unknown_is_free)) field_.compute(grid, config_.unknown_is_free);
+  if (!exact_.matches(grid, config_.unknown_is_free)) exact_.compute(grid, config_.unknown_is_free);
 
   const DwaLimits& L = config_.limits;
   const double dt = config_.dt;
@@ -467,11 +704,12 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   ctx.discs = discs;
   ctx.disc_count = disc_count;
   ctx.config = &config_;
+  ctx.exact = &exact_;
   if (path_size >= 1) {
     if (optimized_) {
       int sg = 0;
       ctx.heading_target = select_subgoal(path, path_size, pos, grid, field_, config_.robot_radius, config_.lookahead,
-                                           config_.unknown_is_free, &sg);
+                                           config_.unknown_is_free, &sg, &exact_);
       out->subgoal_index = sg + 1;
     } else {
       int seg = 0;
@@ -517,8 +755,10 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   for (int j = 0; j < 4; ++j) active[j] = critics_[j]->prepare(ctx);
   if (!optimized_) active[3] = false;
 
-  // 5. Sample the window, roll out, score (no allocation in this loop).
-  const int nv = config_.v_samples, nw = config_.w_samples;
+  // 5. Sample the window (evenly spaced, plus 0 and the current command on each axis), roll out, score (no
+  //    allocation in this loop).
+  const int nv = window_samples(win.v_min, win.v_max, config_.v_samples, s.v, v_axis_.data());
+  const int nw = window_samples(win.w_min, win.w_max, config_.w_samples, s.w, w_axis_.data());
   const int n = nv * nw;
   double bound[4], sum_s[4];
   for (int j = 0; j < 4; ++j) {
@@ -527,10 +767,10 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   }
   int scored = 0;
   for (int iv = 0; iv < nv; ++iv) {
-    const double v = window_sample(win.v_min, win.v_max, iv, nv);
+    const double v = v_axis_[iv];
     for (int iw = 0; iw < nw; ++iw) {
       const int c = iv * nw + iw;
-      const double w = window_sample(win.w_min, win.w_max, iw, nw);
+      const double w = w_axis_[iw];
       cand_v_[c] = v;
       cand_w_[c] = w;
       ok_[c] = 0;

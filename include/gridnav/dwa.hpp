@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gridnav/distance_field.hpp"
+#include "gridnav/exact_clearance.hpp"
 #include "gridnav/grid.hpp"
 #include "gridnav/status.hpp"
 
@@ -67,8 +68,12 @@ struct DwaWeights {
 /// Every parameter of the local planner.
 struct DwaConfig {
   DwaLimits limits;             ///< speeds and accelerations
-  int v_samples = 20;           ///< linear speed samples across the window
-  int w_samples = 20;           ///< yaw rate samples across the window
+  /// Evenly spaced linear speed samples across the window (window_samples adds 0 and the current v). Odd, so that
+  /// the centre of an unclamped window, the current v, is one of them: 19 x 21 = 399 candidates in steady state.
+  int v_samples = 19;
+  /// Evenly spaced yaw rate samples across the window (window_samples adds 0 and the current w). Odd, so that
+  /// w = 0 is one of them on a symmetric window (the default limits' window is always [-1, 1] rad/s).
+  int w_samples = 21;
   double dt = 0.1;              ///< control period and rollout step, seconds (paper: 0.1 s)
   double predict_time = 3.0;    ///< rollout horizon, seconds
   double robot_radius = 0.2;    ///< metres (disc robot)
@@ -103,6 +108,22 @@ inline double window_sample(double lo, double hi, int i, int n) {
   return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
 }
 
+/// At most this many values window_samples() adds to the n evenly spaced ones (0 and the current command).
+constexpr int kMaxExtraSamples = 2;
+/// A grid sample closer than this (times max(1, hi - lo)) to 0 or to the current command is replaced by it.
+constexpr double kSampleSnap = 1e-9;
+
+/// Velocity samples of one axis of the dynamic window (the velocity iterator of DWB's trajectory generator,
+/// which adds 0 between the negative and positive samples, plus the current command):
+/// 1. n evenly spaced values over [lo, hi], both ends included (the midpoint when n == 1; one value when
+///    lo == hi);
+/// 2. 0, when lo <= 0 <= hi, so that driving straight (w = 0) or stopping (v = 0) is always a candidate;
+/// 3. `current`, the command being executed, when lo <= current <= hi, so that "keep doing what you do" is
+///    always a candidate (without it the robot alternates between the two samples around its command).
+/// A value of step 1 within kSampleSnap of 0 or `current` is replaced by it, otherwise 0 / `current` is
+/// inserted. Ascending order. Writes at most n + kMaxExtraSamples values to `out`, returns their number.
+int window_samples(double lo, double hi, int n, double current, double* out);
+
 /// Pure rollout with exact arc integration at constant (v, w): writes the poses at t = dt, 2 dt, ..., steps dt
 /// (theta is not wrapped: theta_k = theta_0 + w k dt).
 void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out);
@@ -117,9 +138,11 @@ double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg = null
 /// `field` must be of `grid`). Each passable node scores u(h) = 1 - n1(h) / n2 (n1 = path length from h to the goal, n2 = the
 /// largest n1 among the candidates), and the best u, i.e. the passable node nearest the goal along the path,
 /// is returned; *segment receives its segment index. Without a passable node the vertex after the closest
-/// segment is returned. n must be >= 1.
+/// segment is returned. n must be >= 1. `exact` (optional, computed from `grid`) makes the exact clearance
+/// tests near obstacles O(answer) instead of a window scan; the result is the same.
 Point2 select_subgoal(const Point2* path, int n, Point2 pos, const Grid& grid, const DistanceField& field,
-                      double robot_radius_m, double lookahead_m, bool unknown_is_free = false, int* segment = nullptr);
+                      double robot_radius_m, double lookahead_m, bool unknown_is_free = false, int* segment = nullptr,
+                      const ExactClearance* exact = nullptr);
 
 /// A candidate trajectory handed to the critics.
 struct TrajectoryView {
@@ -142,6 +165,7 @@ struct CriticContext {
   int disc_count = 0;                  ///< number of discs
   const DwaConfig* config = nullptr;   ///< planner parameters
   const Grid* grid = nullptr;          ///< the known static map (its border counts as an obstacle)
+  const ExactClearance* exact = nullptr;  ///< run lengths of `grid` for exact clearance (nullptr: window scan)
 };
 
 /// One small critic interface (DWB): prepare once per cycle, score each candidate; a negative score
@@ -171,11 +195,16 @@ class HeadingCritic : public TrajectoryCritic {
 
 /// Clearance (paper's minimum(x, y)): clearance_cap - min(clearance, clearance_cap) over the rollout, where
 /// clearance is the distance of the robot's disc to the static map, the map border, and every moving disc at
-/// its predicted position at that pose's time. Static clearance is O(1) per pose: the distance field's
-/// rigorous lower bound where the robot is at least a cell clear, clearance_exact (cells within radius + 1
-/// cell) otherwise, so collision decisions are exact. A pose in contact
-/// rejects the candidate when the robot could not brake before it (Fox et al.'s admissibility:
-/// travelled arc <= v^2 / (2 a_v) + |v| dt); later contacts score the full cap.
+/// its predicted position at that pose's time. A pose in contact rejects the candidate when the robot could
+/// not brake before it (Fox et al.'s admissibility: travelled arc <= v^2 / (2 a_v) + |v| dt); later
+/// contacts score the full cap.
+/// Exact below the cap: the static clearance of a pose is the distance field's rigorous lower bound where that
+/// bound is at least robot_radius + clearance_cap (it cannot change the score there), and the exact
+/// point-to-square distance (ExactClearance, or clearance_exact's scan without it) otherwise, so the score and
+/// every collision decision are those of the exact geometry. Poses are skipped only where a 1-Lipschitz
+/// bound proves them irrelevant: consecutive poses are at most |v| dt apart (chord <= arc), so a pose whose
+/// static clearance is c >= cap proves the next floor((c - cap) / (|v| dt)) poses >= cap; a disc's
+/// clearance changes by at most (|v| + |v_disc|) dt per pose.
 class ClearanceCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "clearance"; }
@@ -189,7 +218,28 @@ class ClearanceCritic : public TrajectoryCritic {
   CriticContext ctx_{};
   bool axis_aligned_ = true;
   double ox_ = 0.0, oy_ = 0.0, inv_res_ = 1.0;
+  /// Static clearance (m) of the robot's disc at (x, y) (negative = overlap, -radius outside the map): exact
+  /// where it is below clearance_cap, a lower bound that is at least clearance_cap elsewhere.
+  double static_clearance(double x, double y) const;
+  /// Bounds of static_clearance() at one pose from the distance field alone (lo <= value <= hi; exact: lo is
+  /// the value), with what exact_static() needs to compute the value.
+  struct StaticBounds {
+    double lo = 0.0, hi = 0.0;  ///< metres, robot clearance
+    double qx = 0.0, qy = 0.0;  ///< continuous cell coordinates of the pose
+    double upper = 1e300;       ///< upper bound of the distance to the nearest blocked square, metres
+    bool exact = false;         ///< lo == hi == static_clearance()
+  };
+  void static_bounds(double x, double y, StaticBounds* b) const;
+  /// min(static_clearance(), below) at the pose of b, exactly (the exact query's scan narrows with `below`).
+  double exact_static(const StaticBounds& b, double below) const;
+  static constexpr double kContactProbe = 1e-6;  ///< m: contact queries are capped just above 0
   std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
+  std::vector<int> disc_next_;    // per near disc: next pose index whose clearance must be computed
+  std::vector<StaticBounds> bounds_;  // per pose of the candidate being scored (sized in prepare)
+  std::vector<double> near_speed_;    // |velocity| of each near disc, m/s
+  const double* field_ = nullptr;     // this cycle's constants of static_bounds()
+  int grid_width_ = 0;
+  double width_m_ = 0.0, height_m_ = 0.0, res_ = 1.0, radius_ = 0.0, exact_within_ = 0.0;  // (cells, cells, m, m, m)
   const char* reason_ = "collision";
   bool last_static_ = true;
 };
@@ -209,7 +259,10 @@ class VelocityCritic : public TrajectoryCritic {
 /// Path distance (paper's dynamic(x, y)): omega = (l1 + ... + l5) / 5, the mean distance from five
 /// equidistant rollout poses (t = T/5, 2T/5, ..., T) to the closest point of the global path polyline
 /// AHEAD of the robot (from its projection on the closest segment to the goal; the part already travelled
-/// does not count, so driving back along the path is penalised). prepare() drops collinear vertices and keeps only the segments that can be closest (exact pruning).
+/// does not count, so driving back along the path is penalised). prepare() drops collinear vertices, keeps only
+/// the segments that can be closest (exact pruning) and sorts them by distance from the robot; score() stops
+/// once a segment's distance from the robot minus the pose's distance from the robot exceeds the best
+/// distance found (no farther segment can be closer: exact).
 class PathDistanceCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "path"; }
@@ -218,8 +271,12 @@ class PathDistanceCritic : public TrajectoryCritic {
   double cost_bound() const override { return bound_; }  ///< D0 + R: robot-to-path distance + rollout reach
  private:
   double bound_ = 1.0;
-  std::vector<Point2> local_;   // pruned polyline pieces as segment pairs (a0, b0, a1, b1, ...)
+  std::vector<Point2> local_;   // pruned polyline pieces as segment pairs (a0, b0, a1, b1, ...), nearest first
+  std::vector<double> seg_d_;   // distance of each local_ segment from the robot, ascending
+  std::vector<int> order_;      // sort scratch
   std::vector<Point2> ahead_;   // path from the robot's projection to the goal (buffer reused per cycle)
+  Point2 robot_{};
+  void sort_by_distance(Point2 pos);  // orders local_ by distance from pos, fills seg_d_
 };
 
 /// Tally of rejected candidates for one reason.
@@ -273,6 +330,7 @@ class Dwa {
   DwaConfig config_;
   bool optimized_;
   DistanceField field_;
+  ExactClearance exact_;
   HeadingCritic heading_;
   ClearanceCritic clearance_;
   VelocityCritic velocity_;
@@ -281,6 +339,7 @@ class Dwa {
   std::vector<Pose2> poses_, best_;
   std::vector<double> raw_;    // candidates x critics raw costs
   std::vector<double> cand_v_, cand_w_;
+  std::vector<double> v_axis_, w_axis_;  // window_samples() of this cycle
   std::vector<std::uint8_t> ok_;
   double sum_s_[4] = {0, 0, 0, 0};
   bool active_[4] = {false, false, false, false};

@@ -28,8 +28,11 @@ class DWAConfig:
         max_yaw_rate: maximum |yaw rate| [rad/s] (paper: not given; 1.0).
         max_accel: linear acceleration limit a_v [m/s^2] (paper: 0.2).
         max_yaw_accel: yaw acceleration limit a_w [rad/s^2] (paper: "20 rad/s", read as 20 rad/s^2; see docs/dwa.md).
-        v_samples: linear speed samples across the window (20).
-        w_samples: yaw rate samples across the window (20).
+        v_samples: evenly spaced linear speed samples across the dynamic window (19); the sampler also adds
+            v = 0 and the current v when they are inside the window (docs/dwa.md, "Velocity sampler").
+        w_samples: evenly spaced yaw rate samples across the window (21); w = 0 and the current w are added
+            when inside the window. Both counts are odd so that the current v (the centre of an unclamped
+            window) and w = 0 (on the default limits' symmetric window) are grid values: 399 candidates.
         dt: control period and rollout step [s] (paper: 0.1).
         predict_time: rollout horizon [s] (3.0).
         robot_radius: disc robot radius [m] (0.2).
@@ -51,8 +54,8 @@ class DWAConfig:
     max_yaw_rate: float = 1.0
     max_accel: float = 0.2
     max_yaw_accel: float = 20.0
-    v_samples: int = 20
-    w_samples: int = 20
+    v_samples: int = 19
+    w_samples: int = 21
     dt: float = 0.1
     predict_time: float = 3.0
     robot_radius: float = 0.2

@@ -39,7 +39,8 @@ def test_step_command_fields_and_bad_input():
     dwa = gridnav.DWA()
     c = dwa.step((2, 2, 0, 0, 0), (15, 15), g)
     assert c.feasible and not c.goal_reached
-    assert c.candidates == 400 and c.scored == 400 and c.rejections == {}
+    # 19 x 21 default samples; the current command (0, 0) and w = 0 are grid values here: nothing is added
+    assert c.candidates == 399 and c.scored == 399 and c.rejections == {}
     assert 0.0 <= c.v <= 0.02 + 1e-12 and abs(c.w) <= 2.0 + 1e-12
     with pytest.raises(ValueError, match="state"):
         dwa.step((2, 2, 0, 0), (15, 15), g)
@@ -108,7 +109,7 @@ def test_property_chosen_command_is_admissible(seed, theta, v, w):
     assert lim.min_speed <= c.v <= lim.max_speed and abs(c.w) <= lim.max_yaw_rate
     assert abs(c.v - v) <= lim.max_accel * lim.dt + 1e-9 or c.v in (lim.min_speed, lim.max_speed)
     t = dwa.candidate_table()
-    assert t.shape == (400, 7)
+    assert t.shape == (c.candidates, 7) and 399 <= c.candidates <= 21 * 23
     assert int(t[:, 2].sum()) == c.scored
     if c.feasible and not c.goal_reached:
         best = dwa.best_trajectory()
