@@ -463,16 +463,14 @@ double ClearanceCritic::score(const TrajectoryView& t) {
   //    value below ub changes m, and the cap narrows the query's scan). The pose with the smallest upper bound
   //    is queried first, then the others outwards from it.
   double ub = std::min(cap, min_dyn);
+  for (int k = 0; k < t.size; ++k)
+    if (bounds_[k].exact && bounds_[k].lo < ub) ub = bounds_[k].lo;
   int first = -1;
   for (int k = 0; k < t.size; ++k) {
     const StaticBounds& sb = bounds_[k];
-    if (sb.exact) {
-      if (sb.lo < ub) ub = sb.lo;
-    } else if (first < 0 || sb.hi < bounds_[first].hi) {
-      first = k;
-    }
+    if (!sb.exact && sb.lo < ub && (first < 0 || sb.hi < bounds_[first].hi)) first = k;
   }
-  if (first < 0 || !(bounds_[first].lo < ub)) return cap - ub;
+  if (first < 0) return cap - ub;
   const double s_first = exact_static(bounds_[first], ub);  // min(S, ub): a lower bound of S in any case
   ub = std::min(ub, s_first);
   for (int dir = -1; dir <= 1; dir += 2) {

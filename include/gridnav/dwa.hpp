@@ -103,9 +103,15 @@ struct VelocityWindow {
 /// v in [v_t - a_v dt, v_t + a_v dt], w in [w_t - a_w dt, w_t + a_w dt], each clamped into the limits.
 VelocityWindow dynamic_window(const UnicycleState& s, const DwaLimits& limits, double dt);
 
-/// The i-th of n evenly spaced samples over [lo, hi] (the midpoint when n == 1).
+/// The i-th of n evenly spaced samples over [lo, hi] (the midpoint when n == 1): lo and hi exactly at the ends,
+/// and mirror-symmetric about the midpoint (on [-1, 1] the samples are exactly -0.1 and 0.1, not
+/// 0.10000000000000009 and -0.09999999999999998 as lo + (hi - lo) i / (n - 1) gives them).
 inline double window_sample(double lo, double hi, int i, int n) {
-  return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+  if (n <= 1) return 0.5 * (lo + hi);
+  if (i <= 0) return lo;
+  if (i >= n - 1) return hi;
+  const double v = 0.5 * (lo + hi) + 0.5 * (hi - lo) * static_cast<double>(2 * i - (n - 1)) / static_cast<double>(n - 1);
+  return v < lo ? lo : (v > hi ? hi : v);
 }
 
 /// At most this many values window_samples() adds to the n evenly spaced ones (0 and the current command).

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "gridnav/dwa.hpp"
@@ -271,4 +272,275 @@ TEST(Dwa, SubgoalIsFarthestVisiblePathPoint) {
   h = select_subgoal(path, 3, {0.5, 0.5}, g, f, 0.2, 3.0, false, &seg);
   EXPECT_LE(std::hypot(h.x - 0.5, h.y - 0.5), 3.0 + 1e-9);
   EXPECT_NEAR(h.y, 0.5, 1e-9);
+}
+
+// ---- velocity sampler (window_samples) ----------------------------------------------------------
+namespace {
+bool contains(const double* v, int n, double x) {
+  for (int i = 0; i < n; ++i)
+    if (v[i] == x) return true;
+  return false;
+}
+}  // namespace
+
+TEST(DwaSampler, HoldsZeroAndTheCurrentCommandWheneverInsideTheWindow) {
+  double out[64];
+  unsigned s = 3;
+  auto uni = [&s](double lo, double hi) {
+    s = s * 1664525u + 1013904223u;
+    return lo + (hi - lo) * ((s >> 8) & 0xFFFF) / 65535.0;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double lo = uni(-2.0, 1.0), hi = lo + uni(0.0, 2.5);
+    const double cur = trial % 5 == 0 ? lo : uni(-2.5, 2.5);
+    const int n = 1 + trial % 25;
+    const int m = window_samples(lo, hi, n, cur, out);
+    ASSERT_GE(m, hi > lo ? n : 1);
+    ASSERT_LE(m, n + kMaxExtraSamples);
+    for (int i = 0; i < m; ++i) {
+      EXPECT_GE(out[i], lo);
+      EXPECT_LE(out[i], hi);
+      if (i) EXPECT_LT(out[i - 1], out[i]) << "ascending, no duplicates";
+    }
+    if (hi > lo) {
+      if (n >= 2) {
+        EXPECT_EQ(out[0], lo);
+        EXPECT_EQ(out[m - 1], hi);
+      }
+      EXPECT_EQ(contains(out, m, 0.0), lo <= 0.0 && 0.0 <= hi) << lo << " " << hi;
+      if (lo <= cur && cur <= hi && std::fabs(cur) > 1e-9) EXPECT_TRUE(contains(out, m, cur)) << cur;
+    }
+  }
+}
+
+TEST(DwaSampler, DefaultCountsNeedNoExtraSampleInSteadyState) {
+  // The default limits' yaw window is always [-1, 1] rad/s (a_w dt = 2 rad/s): 21 samples hold w = 0 and
+  // every earlier choice; 19 linear samples hold the centre of an unclamped window, the current v.
+  DwaConfig c;
+  EXPECT_EQ(c.v_samples % 2, 1);
+  EXPECT_EQ(c.w_samples % 2, 1);
+  double ws[32], vs[32];
+  const VelocityWindow win = dynamic_window(UnicycleState{0, 0, 0, 0.15, 0.0}, c.limits, c.dt);
+  const int nw = window_samples(win.w_min, win.w_max, c.w_samples, 0.0, ws);
+  EXPECT_EQ(nw, 21);
+  for (int i = 0; i < nw; ++i) {  // any earlier choice w is again a grid value
+    EXPECT_EQ(window_samples(win.w_min, win.w_max, c.w_samples, ws[i], vs), 21) << ws[i];
+  }
+  EXPECT_EQ(window_samples(win.v_min, win.v_max, c.v_samples, 0.15, vs), 19);
+  EXPECT_TRUE(contains(vs, 19, 0.15));
+  // the old 20 samples over [-1, 1] held no w = 0 (the chattering of issue 11): now it is added
+  EXPECT_EQ(window_samples(-1.0, 1.0, 20, -1.0, ws), 21);
+  EXPECT_TRUE(contains(ws, 21, 0.0));
+  // a current command off the grid is added as it is
+  EXPECT_EQ(window_samples(-1.0, 1.0, 21, 0.0123, ws), 22);
+  EXPECT_TRUE(contains(ws, 22, 0.0123));
+  // collapsed window: one value; NaN current ignored
+  EXPECT_EQ(window_samples(0.3, 0.3, 19, 0.3, ws), 1);
+  EXPECT_EQ(window_samples(-1.0, 1.0, 21, std::nan(""), ws), 21);
+  EXPECT_EQ(window_samples(0.0, 0.02, 1, 0.01, ws), 2);  // midpoint 0.01 = current, plus 0
+}
+
+TEST(DwaSampler, StepEvaluatesZeroYawRateAndTheCurrentCommand) {
+  Grid g(60, 60, 0.1);
+  Dwa dwa;
+  DwaCommand cmd;
+  std::vector<double> table;
+  const UnicycleState states[] = {{2, 2, 0.3, 0.137, 0.4321}, {3, 3, -1.0, 0.3, -0.9876}, {3, 2, 2.0, 0.0, 0.0}};
+  for (const UnicycleState& s : states) {
+    ASSERT_EQ(dwa.step(s, {5.5, 5.5}, g, nullptr, 0, nullptr, 0, &cmd), Status::Success);
+    dwa.candidate_table(&table);
+    ASSERT_EQ(static_cast<int>(table.size()), 7 * cmd.candidates);
+    bool current = false;
+    int zero_w = 0, distinct_v = 0;
+    double last_v = -1e9;
+    for (int c = 0; c < cmd.candidates; ++c) {
+      const double v = table[7 * c], w = table[7 * c + 1];
+      current |= v == s.v && w == s.w;
+      zero_w += w == 0.0;
+      if (v != last_v) ++distinct_v;
+      last_v = v;
+    }
+    EXPECT_TRUE(current) << "the current command (" << s.v << ", " << s.w << ") must be a candidate";
+    EXPECT_EQ(zero_w, distinct_v) << "w = 0 with every sampled v";
+  }
+}
+
+// ---- exact collision decisions -------------------------------------------------------------------
+namespace {
+// Fox et al.'s admissibility with exact geometry, pose by pose (the definition the critic must implement):
+// -1 reject, the cap for a later contact, else cap - min(clearance, cap).
+double reference_clearance_cost(const Grid& g, const DwaConfig& c, const std::vector<MovingDisc>& discs,
+                                const TrajectoryView& t) {
+  const double cap = c.clearance_cap, r = c.robot_radius;
+  const double brake = t.v * t.v / (2.0 * c.limits.max_accel) + std::fabs(t.v) * t.dt;
+  double min_cl = cap;
+  for (int k = 0; k < t.size; ++k) {
+    const Point2 q = g.world_to_cell_continuous({t.poses[k].x, t.poses[k].y});
+    double cl = (q.x >= 0 && q.y >= 0 && q.x < g.width() && q.y < g.height())
+                    ? clearance_exact_cell(g, q.x, q.y, 50.0, c.unknown_is_free) - r
+                    : -r;
+    for (const MovingDisc& d : discs) {
+      const double tk = (k + 1) * t.dt;
+      cl = std::min(cl, std::hypot(d.x + d.vx * tk - t.poses[k].x, d.y + d.vy * tk - t.poses[k].y) - d.radius - r);
+    }
+    if (cl <= 0.0) return (std::fabs(t.v) * k * t.dt <= brake || k == 0) ? -1.0 : cap;
+    min_cl = std::min(min_cl, cl);
+  }
+  return cap - min_cl;
+}
+
+void compare_with_reference(const Grid& g, const DwaConfig& c, const std::vector<MovingDisc>& discs, unsigned seed,
+                            int* rejected, int* compared) {
+  DistanceField f;
+  f.compute(g, c.unknown_is_free);
+  ExactClearance ex;
+  ex.compute(g, c.unknown_is_free);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Pose2> poses(static_cast<std::size_t>(c.steps()));
+  for (int i = 0; i < 60; ++i) {
+    // a free start (exactly), anywhere on the map
+    UnicycleState s;
+    for (int tries = 0; tries < 1000; ++tries) {
+      const Point2 p = g.cell_to_world(u(rng) * g.width() - 0.5, u(rng) * g.height() - 0.5);
+      const Point2 q = g.world_to_cell_continuous(p);
+      if (clearance_exact_cell(g, q.x, q.y, 1.0, c.unknown_is_free) > c.robot_radius) {
+        s = UnicycleState{p.x, p.y, u(rng) * 6.3 - 3.15, u(rng) * c.limits.max_speed, u(rng) * 2 - 1};
+        break;
+      }
+    }
+    for (int with_index = 0; with_index < 2; ++with_index) {
+      CriticContext ctx;
+      ctx.state = s;
+      ctx.grid = &g;
+      ctx.field = &f;
+      ctx.exact = with_index ? &ex : nullptr;
+      ctx.config = &c;
+      ctx.discs = discs.data();
+      ctx.disc_count = static_cast<int>(discs.size());
+      ClearanceCritic cc;
+      cc.prepare(ctx);
+      const VelocityWindow win = dynamic_window(s, c.limits, c.dt);
+      for (int iv = 0; iv < 7; ++iv)
+        for (int iw = 0; iw < 15; ++iw) {
+          const double v = window_sample(win.v_min, win.v_max, iv, 7);
+          const double w = window_sample(-c.limits.max_yaw_rate, c.limits.max_yaw_rate, iw, 15);
+          rollout(s, v, w, c.dt, c.steps(), poses.data());
+          const TrajectoryView tv{v, w, c.dt, poses.data(), c.steps()};
+          const double got = cc.score(tv), want = reference_clearance_cost(g, c, discs, tv);
+          ASSERT_EQ(got < 0.0, want < 0.0) << "admissibility differs at v " << v << " w " << w << " (" << s.x << ", "
+                                           << s.y << ")";
+          ASSERT_NEAR(got, want, 1e-12) << "v " << v << " w " << w << " seed " << seed << " index " << with_index;
+          *rejected += got < 0.0;
+          ++*compared;
+        }
+    }
+  }
+}
+}  // namespace
+
+TEST(DwaExactCollision, ClearanceCriticEqualsThePoseByPoseExactReference) {
+  // Every shortcut of the critic (field bounds, skipped poses, branch and bound, the run-length index) must
+  // give the exact pose-by-pose answer, rejections included, on fine and coarse maps, with moving discs,
+  // unknown cells and a rotated grid; an approximation that admits a colliding rollout fails here.
+  int rejected = 0, compared = 0;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 6; ++trial) {
+    const double res = trial < 3 ? 0.05 : 1.0;
+    const int n = trial < 3 ? 80 : 20;
+    Grid g(n, n, res, Point2{0.3, -0.7}, trial == 2 ? 0.4 : 0.0);
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const double r = u(rng);
+        if (r < (trial < 3 ? 0.03 : 0.2)) g.set(x, y, r < 0.005 ? kUnknown : kOccupied);
+      }
+    if (trial < 3)  // a few solid blocks, the shape of pillars at 5 cm cells
+      for (int b = 0; b < 4; ++b) {
+        const int bx = static_cast<int>(u(rng) * (n - 8)), by = static_cast<int>(u(rng) * (n - 8));
+        for (int y = by; y < by + 7; ++y)
+          for (int x = bx; x < bx + 7; ++x) g.set(x, y, kOccupied);
+      }
+    DwaConfig c;
+    if (trial < 3) {  // a burger-sized robot on the fine maps
+      c.robot_radius = 0.105;
+      c.limits.max_speed = 0.22;
+      c.limits.max_yaw_rate = 2.84;
+    }
+    c.unknown_is_free = trial == 1;
+    std::vector<MovingDisc> discs;
+    if (trial % 3 == 0) {
+      const Point2 o = g.cell_to_world(n / 2.0, n / 2.0);
+      discs = {{o.x, o.y, 0.2, -0.1, 0.3 * res / 0.05 * (trial < 3 ? 0.05 : 0.5)},
+               {o.x + 5 * res, o.y - 3 * res, -0.3, 0.0, 0.2}};
+    }
+    compare_with_reference(g, c, discs, 100 + trial, &rejected, &compared);
+  }
+  EXPECT_EQ(compared, 6 * 60 * 2 * 7 * 15);
+  EXPECT_GT(rejected, 100);  // the scenes do exercise collisions
+}
+
+TEST(DwaExactCollision, GrazingABlockedCornerIsAContact) {
+  // A pose 0.184 m diagonally from a blocked cell's corner on 1 m cells: the robot (radius 0.2) overlaps it.
+  // The centre-distance estimate (0.89 m to the centre - 0.5 m = 0.39 m) and the bilinear field both call it
+  // free; the critic must reject the candidate (contact within the braking distance).
+  Grid g(10, 10, 1.0);
+  g.set(5, 5, kOccupied);
+  DistanceField f;
+  f.compute(g);
+  ExactClearance ex;
+  ex.compute(g);
+  DwaConfig c;
+  ASSERT_GT(f.clearance({4.87, 4.87}), c.robot_radius);  // the field's approximation: "free"
+  ASSERT_LT(clearance_exact(g, {4.87, 4.87}, 1.0), c.robot_radius);
+  CriticContext ctx;
+  ctx.state = {4.5, 4.87, 0.0, 0.3, 0.0};
+  ctx.grid = &g;
+  ctx.field = &f;
+  ctx.exact = &ex;
+  ctx.config = &c;
+  ClearanceCritic cc;
+  cc.prepare(ctx);
+  std::vector<Pose2> poses = {{4.6, 4.87, 0.0}, {4.7, 4.87, 0.0}, {4.8, 4.87, 0.0}, {4.87, 4.87, 0.0}, {4.95, 4.87, 0.0}};
+  EXPECT_LT(cc.score({0.3, 0.0, 0.1, poses.data(), 5}), 0.0);
+  EXPECT_STREQ(cc.reject_reason(), "collision_static");
+  // The rollout 7 cm further from the corner, stopping at x = 4.87, is admissible and scores its exact
+  // clearance (hypot(0.13, 0.20) - radius at its last pose).
+  poses.pop_back();
+  for (Pose2& p : poses) p.y -= 0.07;
+  const double cost = cc.score({0.3, 0.0, 0.1, poses.data(), 4});
+  ASSERT_GE(cost, 0.0);
+  EXPECT_NEAR(cost, c.clearance_cap - (std::hypot(0.13, 0.20) - c.robot_radius), 1e-12);
+}
+
+TEST(DwaExactCollision, ChosenRolloutsNeverTouchObstaclesOnAFineMap) {
+  // Closed loop on a 5 cm map with pillars: after every step the chosen rollout, checked pose by pose with
+  // the exact distance, must be admissible (no contact within the braking distance).
+  Grid g(120, 80, 0.05);
+  for (int p = 0; p < 6; ++p)
+    for (int y = 10 + 10 * (p % 2); y < 17 + 10 * (p % 2) + 30 * (p % 2); ++y)
+      for (int x = 15 + 17 * p; x < 22 + 17 * p; ++x)
+        if (y < 80) g.set(x, y, kOccupied);
+  DwaConfig c;
+  c.robot_radius = 0.105;
+  c.limits.max_speed = 0.22;
+  c.limits.max_yaw_rate = 2.84;
+  Dwa dwa(c, true);
+  const Point2 path[] = {{0.3, 2.0}, {2.0, 1.2}, {3.5, 2.6}, {5.7, 2.0}};
+  UnicycleState s{0.3, 2.0, 0.0, 0.0, 0.0};
+  DwaCommand cmd;
+  int steps = 0;
+  for (; steps < 600 && !cmd.goal_reached; ++steps) {
+    ASSERT_EQ(dwa.step(s, {5.7, 2.0}, g, path, 4, nullptr, 0, &cmd), Status::Success);
+    if (cmd.feasible && !cmd.goal_reached) {
+      const std::vector<Pose2>& best = dwa.best_trajectory();
+      const TrajectoryView tv{cmd.v, cmd.w, c.dt, best.data(), static_cast<int>(best.size())};
+      ASSERT_GE(reference_clearance_cost(g, c, {}, tv), 0.0) << "step " << steps;
+    }
+    Pose2 p[1];
+    rollout(s, cmd.v, cmd.w, c.dt, 1, p);
+    s = {p[0].x, p[0].y, p[0].theta, cmd.v, cmd.w};
+    ASSERT_GE(clearance_exact(g, {s.x, s.y}, 1.0), c.robot_radius) << "collision at step " << steps;
+  }
+  EXPECT_GT(steps, 20);
 }
