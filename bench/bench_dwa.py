@@ -1,11 +1,17 @@
-"""DWA step benchmark (issue 4): one step() with 400 samples (20 x 20), 3 s horizon at dt = 0.1 (30 rollout
-steps), 20 m x 20 m map at 0.05 m (400 x 400 cells), 10 moving obstacles, a global path.
+"""DWA step benchmark (issues 4 and 11), two scenes:
 
-Compares gridnav.DWA.step (C++ via the Python binding, optimised and plain) with a faithful minimal
-re-implementation of PythonRobotics' DWA per-candidate loop (dynamic_window_approach.py:
-calc_control_and_trajectory -> predict_trajectory / calc_to_goal_cost / calc_obstacle_cost) in pure
-Python + numpy, labelled as such (the PythonRobotics package itself is not installable here). Its obstacle
-list is the boundary cells of the static obstacles plus the 10 disc centres.
+1. "random": one step() with the default samples (19 x 21 = 399 evenly spaced, plus the current yaw rate when it
+   is off the grid: 418 per step here), 3 s horizon at dt = 0.1 (30 rollout steps), 20 m x 20 m map at 0.05 m
+   (400 x 400 cells), 10 moving obstacles, a 321-point global path. gridnav.DWA.step (C++ via the Python
+   binding, optimised and plain) is compared with a faithful minimal re-implementation of PythonRobotics' DWA
+   per-candidate loop (dynamic_window_approach.py: calc_control_and_trajectory -> predict_trajectory /
+   calc_to_goal_cost / calc_obstacle_cost) in pure Python + numpy, labelled as such (the PythonRobotics package
+   itself is not installable here). Its obstacle list is the boundary cells of the static obstacles plus the 10
+   disc centres.
+2. "turtlebot3": the TurtleBot3 world (maps/ros/turtlebot3_world, 0.05 m cells) with a burger-sized robot
+   (radius 0.105 m, 0.22 m/s, 2.84 rad/s; the paper's accelerations), states along an A* path that weaves
+   between the pillars, each with its disc 0.01-0.3 m from the nearest obstacle (where the exact clearance
+   computations of the critic are needed).
 
     .venv/bin/python bench/bench_dwa.py [--steps 300] [--write]
 """
@@ -13,7 +19,9 @@ list is the boundary cells of the static obstacles plus the 10 disc centres.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
+import os
 import platform
 import re
 import statistics
@@ -103,52 +111,105 @@ def boundary_points(grid, occ):
     return np.column_stack([(xs + 0.5) * grid.resolution, (ys + 0.5) * grid.resolution])
 
 
+def make_tb3_scene(n_states: int = 300, seed: int = 2):
+    """The TurtleBot3 world near its pillars: grid, burger config, world path, goal and states."""
+    from gridnav.data import map_path
+    from gridnav.plot import cells_to_world
+
+    grid = gridnav.load_map(map_path("ros/turtlebot3_world/map.yaml"))
+    radius = 0.105
+    cfg = gridnav.DWAConfig(max_speed=0.22, max_yaw_rate=2.84, robot_radius=radius)
+    start, goal = (-1.6, -0.55), (1.6, 0.55)
+    r = gridnav.AStar().plan(grid.inflate(radius + 0.05), grid.world_to_cell(*start), grid.world_to_cell(*goal))
+    assert r.found
+    path = cells_to_world(grid, np.asarray(r.path))
+    rng = np.random.default_rng(seed)
+    states = []
+    while len(states) < n_states:
+        i = rng.integers(0, len(path) - 1)
+        a, b = path[i], path[i + 1]
+        p = a + rng.uniform() * (b - a) + rng.normal(0, 0.03, 2)
+        th = math.atan2(b[1] - a[1], b[0] - a[0]) + rng.uniform(-0.4, 0.4)
+        cl = gridnav._core.clearance_exact(grid, float(p[0]), float(p[1]), 1.0) - radius
+        if 0.01 < cl <= 0.3:
+            states.append((float(p[0]), float(p[1]), th, rng.uniform(0.05, 0.22), rng.uniform(-1.0, 1.0)))
+    return grid, cfg, path, goal, states
+
+
+def time_steps(cfg, opt: bool, states, goal, grid, path, discs):
+    """Median ms of DWA.step over the states (after one warm-up step that builds the map's caches) and the
+    mean number of candidates per step."""
+    dwa = gridnav.DWA(cfg, optimized=opt)
+    dwa.step(states[0], goal, grid, path, discs)
+    ts, cands = [], 0
+    for s in states:
+        t0 = time.perf_counter()
+        c = dwa.step(s, goal, grid, path, discs)
+        ts.append(time.perf_counter() - t0)
+        cands += c.candidates
+    return statistics.median(ts) * 1e3, cands / len(states)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--pr-steps", type=int, default=3)
     ap.add_argument("--write", action="store_true", help="write the DWA step section of bench/RESULTS.md")
     a = ap.parse_args()
+    load = os.getloadavg()[0]
     grid, occ, discs, path = make_scene()
     cfg = gridnav.DWAConfig()
-    assert cfg.v_samples * cfg.w_samples == 400 and round(cfg.predict_time / cfg.dt) == 30
+    assert round(cfg.predict_time / cfg.dt) == 30
     goal = (18.0, 10.0)
     rng = np.random.default_rng(1)
     states = [(2.0 + rng.uniform(0, 0.5), 10.0 + rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5),
                rng.uniform(0.05, 0.25), rng.uniform(-0.5, 0.5)) for _ in range(a.steps)]
     rows = []
     for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
-        dwa = gridnav.DWA(cfg, optimized=opt)
-        dwa.step(states[0], goal, grid, path, discs)  # builds the distance field once per map
-        ts = []
-        for s in states:
-            t0 = time.perf_counter()
-            dwa.step(s, goal, grid, path, discs)
-            ts.append(time.perf_counter() - t0)
-        rows.append((name, statistics.median(ts) * 1e3, len(ts)))
+        ms, cands = time_steps(cfg, opt, states, goal, grid, path, discs)
+        rows.append((name, ms, len(states), cands))
     ob = np.vstack([boundary_points(grid, occ), discs[:, :2]])
     ts = []
+    pr_cfg = dataclasses.replace(cfg, v_samples=20, w_samples=20)  # its own sampler: 400 evenly spaced
     for s in states[: a.pr_steps]:
         t0 = time.perf_counter()
-        pythonrobotics_step(np.array(s, dtype=float), goal, ob, cfg)
+        pythonrobotics_step(np.array(s, dtype=float), goal, ob, pr_cfg)
         ts.append(time.perf_counter() - t0)
     rows.append((f"PythonRobotics DWA loop, re-implemented (numpy, {len(ob)} obstacle points)",
-                 statistics.median(ts) * 1e3, len(ts)))
+                 statistics.median(ts) * 1e3, len(ts), 400))
     base = rows[0][1]
-    lines = ["| implementation | median ms / step | steps timed | ratio to gridnav optimised |", "|---|---|---|---|"]
-    for name, ms, n in rows:
-        lines.append(f"| {name} | {ms:.3f} | {n} | {ms / base:.1f}x |")
+    lines = ["| implementation | median ms / step | steps timed | candidates / step | ratio to gridnav optimised |",
+             "|---|---|---|---|---|"]
+    for name, ms, n, cands in rows:
+        lines.append(f"| {name} | {ms:.3f} | {n} | {cands:.0f} | {ms / base:.1f}x |")
     table = "\n".join(lines)
     print(table)
+    tgrid, tcfg, tpath, tgoal, tstates = make_tb3_scene(a.steps)
+    trows = []
+    for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
+        ms, cands = time_steps(tcfg, opt, tstates, tgoal, tgrid, tpath, None)
+        trows.append((name, ms, len(tstates), cands))
+    tlines = ["| implementation | median ms / step | steps timed | candidates / step |", "|---|---|---|---|"]
+    for name, ms, n, cands in trows:
+        tlines.append(f"| {name} | {ms:.3f} | {n} | {cands:.0f} |")
+    ttable = "\n".join(tlines)
+    print(ttable)
+    load_end = os.getloadavg()[0]
     if a.write:
         section = (
             "## DWA step\n\n"
-            "One `DWA.step()` (Python call into C++, includes argument checks and conversion) with 400 samples "
-            "(20 x 20), 3 s horizon at dt = 0.1 (30 steps), 20 m x 20 m map at 0.05 m (400 x 400 cells, ~10% "
-            "blocked by random rectangles), 10 moving discs, a 321-point global path. The distance field is "
-            f"built once per map (not timed). Machine: {platform.machine()}, Python {platform.python_version()}; "
-            "2 shared cores, numbers are noisy.\n\n"
-            f"{table}\n\nCommand: `.venv/bin/python bench/bench_dwa.py --write` (target: median <= 0.25 ms).\n")
+            "One `DWA.step()` (Python call into C++, includes argument checks and conversion), 3 s horizon at dt = 0.1 "
+            "(30 steps), default samples (19 x 21 evenly spaced, plus 0 and the current command when they are off the "
+            "grid). The map's distance field and exact-clearance index are built once per map (not timed). Machine: "
+            f"{platform.machine()}, {os.cpu_count()} cores shared with other jobs, Python {platform.python_version()}; "
+            f"load average {load:.1f} at the start, {load_end:.1f} at the end (numbers are noisy; instruction "
+            "counts in docs/dwa.md).\n\n"
+            "Random scene: 20 m x 20 m map at 0.05 m (400 x 400 cells, ~10% blocked by random rectangles), 10 moving "
+            "discs, a 321-point global path (target: median <= 0.1 ms).\n\n"
+            f"{table}\n\n"
+            "TurtleBot3 world near its pillars (0.05 m cells, burger-sized robot: radius 0.105 m, 0.22 m/s, "
+            "2.84 rad/s; every state 0.01-0.3 m from the nearest obstacle; target: median <= 0.25 ms):\n\n"
+            f"{ttable}\n\nCommand: `.venv/bin/python bench/bench_dwa.py --write`.\n")
         p = Path(__file__).with_name("RESULTS.md")
         text = p.read_text() if p.exists() else "# Benchmark results\n"
         if "## DWA step" in text:

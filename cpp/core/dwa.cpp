@@ -52,6 +52,8 @@ Validation DwaConfig::validate() const {
   if (k2_min > k2_max) return Validation::fail("k2_min", "must be <= k2_max");
   if (!(clearance_cap > 0.0) || !finite(clearance_cap)) return Validation::fail("clearance_cap", "must be finite and > 0");
   if (!(yaw_rate_share >= 0.0 && yaw_rate_share <= 1.0)) return Validation::fail("yaw_rate_share", "must be in [0, 1]");
+  if (!(yaw_reversal_share >= 0.0 && yaw_reversal_share <= 1.0 - yaw_rate_share))
+    return Validation::fail("yaw_reversal_share", "must be in [0, 1 - yaw_rate_share]");
   return Validation{};
 }
 
@@ -104,29 +106,44 @@ int window_samples(double lo, double hi, int n, double current, double* out) {
   return m;
 }
 
-void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out) {
+namespace {
+// rollout() with the sine/cosine of the start heading (c0, s0) and of the per-step turn w dt (cd, sd) given:
+// the DWA computes them once per cycle and once per yaw rate sample instead of once per candidate.
+void rollout_rotated(const UnicycleState& s, double c0, double s0, double v, double w, double cd, double sd,
+                     double dt, int steps, Pose2* out) {
   // Exact arc: x(t) = x0 + v/w (sin(th0 + w t) - sin th0), y(t) = y0 - v/w (cos(th0 + w t) - cos th0).
-  // The heading's sine/cosine advance by one rotation per step (one sincos per candidate).
-  double c = std::cos(s.theta), sn = std::sin(s.theta);
+  // The heading's sine/cosine advance by one rotation per step.
+  double c = c0, sn = s0;
   const double dth = w * dt;
-  const double cd = std::cos(dth), sd = std::sin(dth);
   double x = s.x, y = s.y, th = s.theta;
-  const bool straight = std::fabs(dth) < 1e-9;
-  const double r = straight ? 0.0 : v / w;
-  for (int k = 0; k < steps; ++k) {
-    const double c1 = c * cd - sn * sd, s1 = sn * cd + c * sd;
-    if (straight) {
+  if (std::fabs(dth) < 1e-9) {  // straight
+    for (int k = 0; k < steps; ++k) {
+      const double c1 = c * cd - sn * sd, s1 = sn * cd + c * sd;
       x += v * dt * c;
       y += v * dt * sn;
-    } else {
-      x += r * (s1 - sn);
-      y -= r * (c1 - c);
+      c = c1;
+      sn = s1;
+      th += dth;
+      out[k] = Pose2{x, y, th};  // unwrapped: critics wrap differences
     }
+    return;
+  }
+  const double r = v / w;
+  for (int k = 0; k < steps; ++k) {
+    const double c1 = c * cd - sn * sd, s1 = sn * cd + c * sd;
+    x += r * (s1 - sn);
+    y -= r * (c1 - c);
     c = c1;
     sn = s1;
     th += dth;
-    out[k] = Pose2{x, y, th};  // unwrapped: critics wrap differences
+    out[k] = Pose2{x, y, th};
   }
+}
+}  // namespace
+
+void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out) {
+  const double dth = w * dt;
+  rollout_rotated(s, std::cos(s.theta), std::sin(s.theta), v, w, std::cos(dth), std::sin(dth), dt, steps, out);
 }
 
 double distance_to_polyline(Point2 p, const Point2* path, int n, int* seg) {
@@ -282,7 +299,10 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   disc_next_.resize(near_.size());
   near_speed_.resize(near_.size());
   for (std::size_t i = 0; i < near_.size(); ++i) near_speed_[i] = std::hypot(near_[i].vx, near_[i].vy);
-  if (static_cast<int>(bounds_.size()) < c.steps()) bounds_.resize(static_cast<std::size_t>(c.steps()));
+  if (static_cast<int>(bounds_.size()) < c.steps()) {
+    bounds_.resize(static_cast<std::size_t>(c.steps()));
+    open_.resize(static_cast<std::size_t>(c.steps()));
+  }
   field_ = ctx.field->data();
   grid_width_ = ctx.grid->width();
   width_m_ = ctx.grid->width();
@@ -318,7 +338,9 @@ inline void ClearanceCritic::static_bounds(double x, double y, StaticBounds* b) 
   // Only clearances below clearance_cap change the score (score = cap - min(clearance, cap)) and only
   // those below 0 reject, so the exact distance is needed only within robot_radius + cap of an obstacle.
   if (lb >= exact_within_) {
-    b->lo = b->hi = std::min(lb, border) - radius_;  // the obstacle is farther than that; the border is exact
+    // The obstacle is farther than that (the border is exact): a lower bound >= cap, as good as the value.
+    b->lo = std::min(lb, border) - radius_;
+    b->hi = border < lb ? b->lo : 1e300;
     b->exact = true;
     return;
   }
@@ -370,40 +392,35 @@ inline int next_needed(int k, double slack, double rate, int n) {
 }  // namespace
 
 double ClearanceCritic::score(const TrajectoryView& t) {
-  const DwaConfig& c = *ctx_.config;
-  const double cap = c.clearance_cap, r = radius_;
-  const double brake = t.v * t.v / (2.0 * c.limits.max_accel) + std::fabs(t.v) * t.dt;
+  const double cap = ctx_.config->clearance_cap, r = radius_;
+  const double brake = t.v * t.v / (2.0 * ctx_.config->limits.max_accel) + std::fabs(t.v) * t.dt;
   // Consecutive poses of the arc are at most |v| dt apart (chord <= arc) and clearance is 1-Lipschitz:
   // S_k >= S_j - |k - j| |v| dt. kMargin guards the rounding of these bounds.
   constexpr double kMargin = 1e-9;
   const double step = std::fabs(t.v) * t.dt;
   const int nd = static_cast<int>(near_.size());
   for (int d = 0; d < nd; ++d) disc_next_[d] = 0;
-  if (static_cast<int>(bounds_.size()) < t.size) bounds_.resize(static_cast<std::size_t>(t.size));  // tests only
+  if (static_cast<int>(bounds_.size()) < t.size) {  // (tests only: prepare() sized them for the config)
+    bounds_.resize(static_cast<std::size_t>(t.size));
+    open_.resize(static_cast<std::size_t>(t.size));
+  }
   StaticBounds* const bounds = bounds_.data();
+  int* const open = open_.data();  // poses whose static clearance is still undecided (lo < hi), in order
+  int n_open = 0;
   int static_next = 0;
-  double min_dyn = 1e300;
+  double min_known = cap;  // min(cap, exact disc clearances, static values known exactly or bounds >= cap)
   double s_last = -1e300;  // a lower bound of the static clearance at pose k_last (Lipschitz anchor)
   int k_last = 0;
   double run_ub = cap;  // upper bound of min(clearance, cap) over the poses seen so far
   // 1. In pose order: field bounds of the static clearance (lo <= S <= hi), exact disc clearances. The first
   //    contact decides; a pose whose bounds straddle 0 is resolved exactly (an exact query capped just above
-  //    contact: its scan covers only the cells within the robot radius).
+  //    contact: its scan covers only the cells within the robot radius). Poses proven >= run_ub are skipped.
   for (int k = 0; k < t.size; ++k) {
-    const double x = t.poses[k].x, y = t.poses[k].y;
-    StaticBounds& sb = bounds[k];
-    double lo, hi;
-    bool exact;
-    const bool evaluate = k >= static_next;
-    if (evaluate) {
-      static_bounds(x, y, &sb);
-      lo = sb.lo;
-      hi = sb.hi;
-      exact = sb.exact;
-    } else {
-      lo = hi = 1e300;  // skipped: proven >= the running upper bound of the minimum (see below)
-      exact = true;
+    if (k < static_next && nd == 0) {  // nothing to evaluate before static_next
+      k = static_next - 1;
+      continue;
     }
+    const double x = t.poses[k].x, y = t.poses[k].y;
     double dyn = 1e300;
     if (nd > 0) {
       const double tk = (k + 1) * t.dt;
@@ -415,76 +432,83 @@ double ClearanceCritic::score(const TrajectoryView& t) {
         if (dcl < dyn) dyn = dcl;
         disc_next_[d] = next_needed(k, dcl - cap - kMargin, step + near_speed_[d] * t.dt, t.size);
       }
-      if (dyn < min_dyn) min_dyn = dyn;
+      if (dyn <= 0.0) {  // a disc is in contact; the static part only decides the reason
+        if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
+          double st = 1e300;
+          if (k >= static_next) {
+            StaticBounds& sb = bounds[k];
+            static_bounds(x, y, &sb);
+            st = sb.exact ? sb.lo : exact_static(sb, cap);
+          }
+          last_static_ = !(dyn < st);
+          reason_ = last_static_ ? "collision_static" : "collision_moving";
+          return -1.0;
+        }
+        return cap;
+      }
+      if (dyn < min_known) min_known = dyn;
+      if (dyn < run_ub) run_ub = dyn;
+      if (k < static_next) continue;  // static part skipped: proven >= run_ub
     }
-    if (!exact) {
+    StaticBounds& sb = bounds[k];
+    static_bounds(x, y, &sb);
+    if (!sb.exact) {
       const double lip = s_last - (k - k_last) * step - kMargin;
-      if (lip > lo) lo = lip;
-      if (lo <= 0.0 && hi > 0.0 && dyn > 0.0) {
+      if (lip > sb.lo) sb.lo = lip;
+      if (sb.lo <= 0.0 && sb.hi > 0.0) {
         const double e = exact_static(sb, kContactProbe);
         if (e < kContactProbe) {
-          lo = hi = e;
-          exact = true;
+          sb.lo = sb.hi = e;
+          sb.exact = true;
         } else {
-          lo = kContactProbe;  // S >= the probe: no contact here
+          sb.lo = kContactProbe;  // S >= the probe: no contact here
         }
         s_last = e;
         k_last = k;
       }
-    } else if (lo < 1e299) {
-      s_last = lo;
-      k_last = k;
     }
-    sb.lo = lo;
-    sb.hi = hi;
-    sb.exact = exact;
-    // The minimum over the rollout is <= run_ub. The next poses' static clearances are >= lo - j |v| dt, so
-    // those that stay >= run_ub can neither be in contact (run_ub > 0 unless a contact ended the loop) nor
-    // hold the minimum: they are skipped (on an exact pose with lo >= cap this is the cap rule).
-    if (hi < run_ub) run_ub = hi;
-    if (dyn < run_ub) run_ub = dyn;
-    if (evaluate) static_next = next_needed(k, lo - run_ub - kMargin, step, t.size);
-    if ((hi < dyn ? hi : dyn) <= 0.0) {  // contact (hi is exact wherever lo <= 0 and no disc is in contact)
+    if (sb.exact) {
+      s_last = sb.lo;
+      k_last = k;
+      if (sb.lo < min_known) min_known = sb.lo;
+    } else {
+      open[n_open++] = k;
+    }
+    if (sb.hi <= 0.0) {  // static contact (hi is exact wherever lo <= 0)
       // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
-      const double arc = std::fabs(t.v) * (k * t.dt);
-      if (arc <= brake || k == 0) {
-        // the same reason as clearance_at(): a moving disc when it is strictly nearer than the static map
-        const double st = exact ? lo : exact_static(sb, cap);
-        last_static_ = !(dyn < st);
-        reason_ = last_static_ ? "collision_static" : "collision_moving";
+      if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
+        last_static_ = true;  // (dyn > 0 >= the static clearance)
+        reason_ = "collision_static";
         return -1.0;
       }
       return cap;
     }
+    // The minimum over the rollout is <= run_ub. The next poses' static clearances are >= lo - j |v| dt, so
+    // those that stay >= run_ub can neither be in contact (run_ub > 0) nor hold the minimum: they are skipped
+    // (on a pose known to be >= cap this is the cap rule).
+    if (sb.hi < run_ub) run_ub = sb.hi;
+    static_next = next_needed(k, sb.lo - run_ub - kMargin, step, t.size);
   }
-  // 2. No contact: m = min over poses of min(S, discs, cap). Exact values bound it from above (ub); a pose whose
-  //    lower bound (the field's, tightened by the Lipschitz bound from the last exact query) is not below ub
-  //    cannot hold the minimum (branch and bound); any other pose is queried exactly, capped at ub (only a
-  //    value below ub changes m, and the cap narrows the query's scan). The pose with the smallest upper bound
+  // 2. No contact: m = min over poses of min(S, discs, cap). Known values bound it from above (ub); an open pose
+  //    whose lower bound (the field's, tightened by the Lipschitz bound from the last exact query) is not below
+  //    ub cannot hold the minimum (branch and bound); any other is queried exactly, capped at ub (only a value
+  //    below ub changes m, and the cap narrows the query's scan). The open pose with the smallest upper bound
   //    is queried first, then the others outwards from it.
-  double ub = std::min(cap, min_dyn);
-  for (int k = 0; k < t.size; ++k)
-    if (bounds_[k].exact && bounds_[k].lo < ub) ub = bounds_[k].lo;
+  double ub = min_known;
   int first = -1;
-  for (int k = 0; k < t.size; ++k) {
-    const StaticBounds& sb = bounds_[k];
-    if (!sb.exact && sb.lo < ub && (first < 0 || sb.hi < bounds_[first].hi)) first = k;
+  for (int i = 0; i < n_open; ++i) {
+    const StaticBounds& sb = bounds[open[i]];
+    if (sb.lo < ub && (first < 0 || sb.hi < bounds[open[first]].hi)) first = i;
   }
   if (first < 0) return cap - ub;
-  const double s_first = exact_static(bounds_[first], ub);  // min(S, ub): a lower bound of S in any case
+  const double s_first = exact_static(bounds[open[first]], ub);  // min(S, ub): a lower bound of S in any case
   ub = std::min(ub, s_first);
   for (int dir = -1; dir <= 1; dir += 2) {
     double s_prev = s_first;
-    int k_prev = first;
-    for (int k = first + dir; k >= 0 && k < t.size; k += dir) {
-      const StaticBounds& sb = bounds_[k];
-      if (sb.exact) {
-        if (sb.lo < 1e299) {  // (a skipped pose has no value to anchor the Lipschitz bound)
-          s_prev = sb.lo;
-          k_prev = k;
-        }
-        continue;
-      }
+    int k_prev = open[first];
+    for (int i = first + dir; i >= 0 && i < n_open; i += dir) {
+      const int k = open[i];
+      const StaticBounds& sb = bounds[k];
       const double lip = s_prev - std::abs(k - k_prev) * step - kMargin;
       if (std::max(sb.lo, lip) >= ub) continue;
       s_prev = exact_static(sb, ub);
@@ -498,13 +522,17 @@ double ClearanceCritic::score(const TrajectoryView& t) {
 bool VelocityCritic::prepare(const CriticContext& ctx) {
   limits_ = ctx.config->limits;
   share_ = ctx.config->yaw_rate_share;
+  reversal_share_ = ctx.config->yaw_reversal_share;
+  w_now_ = std::isfinite(ctx.state.w) ? ctx.state.w : 0.0;
   return true;
 }
 
 double VelocityCritic::score(const TrajectoryView& t) {
   const double range = limits_.max_speed - limits_.min_speed;
   const double lin = range > 0.0 ? (limits_.max_speed - t.v) / range : 0.0;
-  return (1.0 - share_) * lin + share_ * std::fabs(t.w) / limits_.max_yaw_rate;
+  double cost = (1.0 - share_ - reversal_share_) * lin + share_ * std::fabs(t.w) / limits_.max_yaw_rate;
+  if (reversal_share_ > 0.0 && t.w * w_now_ < 0.0) cost += reversal_share_ * std::fabs(t.w - w_now_) / (2.0 * limits_.max_yaw_rate);
+  return cost;
 }
 
 bool PathDistanceCritic::prepare(const CriticContext& ctx) {
@@ -622,6 +650,8 @@ Dwa::Dwa(const DwaConfig& config, bool optimized) : config_(config), optimized_(
   const int n = nv * nw;
   v_axis_.resize(static_cast<std::size_t>(nv));
   w_axis_.resize(static_cast<std::size_t>(nw));
+  w_cos_.resize(static_cast<std::size_t>(nw));
+  w_sin_.resize(static_cast<std::size_t>(nw));
   const int steps = config_.steps();
   poses_.resize(static_cast<std::size_t>(steps > 0 && steps < 100000 ? steps : 1));
   best_.reserve(poses_.size());
@@ -750,8 +780,8 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   velocity_.weight = config_.weights.velocity;
   path_.weight = config_.weights.path;
   bool active[4];
-  for (int j = 0; j < 4; ++j) active[j] = critics_[j]->prepare(ctx);
-  if (!optimized_) active[3] = false;
+  for (int j = 0; j < 3; ++j) active[j] = critics_[j]->prepare(ctx);
+  active[3] = optimized_ && critics_[3]->prepare(ctx);  // plain DWA has no path critic (nor its prepare cost)
 
   // 5. Sample the window (evenly spaced, plus 0 and the current command on each axis), roll out, score (no
   //    allocation in this loop).
@@ -764,6 +794,11 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
     sum_s[j] = 0.0;
   }
   int scored = 0;
+  const double c0 = std::cos(s.theta), s0 = std::sin(s.theta);  // shared by every rollout of this cycle
+  for (int iw = 0; iw < nw; ++iw) {
+    w_cos_[iw] = std::cos(w_axis_[iw] * dt);
+    w_sin_[iw] = std::sin(w_axis_[iw] * dt);
+  }
   for (int iv = 0; iv < nv; ++iv) {
     const double v = v_axis_[iv];
     for (int iw = 0; iw < nw; ++iw) {
@@ -772,7 +807,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
       cand_v_[c] = v;
       cand_w_[c] = w;
       ok_[c] = 0;
-      rollout(s, v, w, dt, steps, poses_.data());
+      rollout_rotated(s, c0, s0, v, w, w_cos_[iw], w_sin_[iw], dt, steps, poses_.data());
       TrajectoryView tv{v, w, dt, poses_.data(), steps};
       bool rejected = false;
       for (int j = 0; j < 4 && !rejected; ++j) {

@@ -1,4 +1,8 @@
-// Bindings for include/gridnav/dwa.hpp. Argument checks live in python/gridnav/dwa.py.
+// Bindings for include/gridnav/dwa.hpp. Types and shapes are checked in python/gridnav/dwa.py; the values of
+// the path and the discs are checked here, in the loop that copies them (no second pass over the arrays).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,39 @@ std::vector<Point2> as_points(const py::object& o) {
   for (py::ssize_t i = 0; i < a.shape(0); ++i) pts[i] = Point2{r(i, 0), r(i, 1)};
   return pts;
 }
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// The path given to DWA.step, checked in the same pass that copies it: finite, and every point on the grid.
+// A point off the grid cannot be metres on that grid: most often it is a path of cell indices (gridnav's
+// planners return cells), read as metres on a grid whose cells are not 1 m or whose origin is not (0, 0).
+std::vector<Point2> as_world_path(const py::object& o, const Grid& g) {
+  std::vector<Point2> pts = as_points(o);
+  const double tol = 1e-9 * std::max(g.width(), g.height());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point2 p = pts[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw py::value_error("path contains NaN or inf");
+    const Point2 q = g.world_to_cell_continuous(p);
+    if (q.x < -tol || q.y < -tol || q.x > g.width() + tol || q.y > g.height() + tol) {
+      double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+      for (double cx : {-0.5, g.width() - 0.5})
+        for (double cy : {-0.5, g.height() - 0.5}) {
+          const Point2 c = g.cell_to_world(cx, cy);
+          xmin = std::min(xmin, c.x), xmax = std::max(xmax, c.x), ymin = std::min(ymin, c.y), ymax = std::max(ymax, c.y);
+        }
+      throw py::value_error("path point " + std::to_string(i) + " (" + num(p.x) + ", " + num(p.y) +
+                            ") is outside the grid (x " + num(xmin) + " .. " + num(xmax) + " m, y " + num(ymin) + " .. " +
+                            num(ymax) + " m): the path must be world coordinates in metres on this grid (a path of "
+                            "cell indices converts with gridnav.plot.cells_to_world(grid, cells))");
+    }
+  }
+  return pts;
+}
+
 std::vector<MovingDisc> as_discs(const py::object& o) {
   std::vector<MovingDisc> d;
   if (o.is_none()) return d;
@@ -28,7 +65,12 @@ std::vector<MovingDisc> as_discs(const py::object& o) {
   if (!a || a.ndim() != 2 || a.shape(1) != 5) throw py::value_error("obstacles must be an (M, 5) float array");
   d.resize(static_cast<std::size_t>(a.shape(0)));
   auto r = a.unchecked<2>();
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) d[i] = MovingDisc{r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    d[i] = MovingDisc{r(i, 0), r(i, 1), r(i, 2), r(i, 3), r(i, 4)};
+    for (int j = 0; j < 5; ++j)
+      if (!std::isfinite(r(i, j))) throw py::value_error("obstacles contains NaN or inf");
+    if (r(i, 4) < 0.0) throw py::value_error("obstacles radius (column 4) must be >= 0, got " + num(r(i, 4)));
+  }
   return d;
 }
 py::array_t<double> poses_array(const std::vector<Pose2>& p) {
@@ -73,6 +115,7 @@ void bind_dwa(py::module_& m) {
       .def_readwrite("k2_max", &DwaConfig::k2_max)
       .def_readwrite("clearance_cap", &DwaConfig::clearance_cap)
       .def_readwrite("yaw_rate_share", &DwaConfig::yaw_rate_share)
+      .def_readwrite("yaw_reversal_share", &DwaConfig::yaw_reversal_share)
       .def_readwrite("lookahead", &DwaConfig::lookahead)
       .def_readwrite("unknown_is_free", &DwaConfig::unknown_is_free)
       .def("validate", &DwaConfig::validate)
@@ -105,7 +148,7 @@ void bind_dwa(py::module_& m) {
       .def("step",
            [](Dwa& d, double x, double y, double th, double v, double w, double gx, double gy, const Grid& grid,
               const py::object& path, const py::object& obstacles) {
-             std::vector<Point2> pts = as_points(path);
+             std::vector<Point2> pts = as_world_path(path, grid);
              std::vector<MovingDisc> discs = as_discs(obstacles);
              DwaCommand cmd;
              Status st;

@@ -83,6 +83,10 @@ struct DwaConfig {
   double k2_max = 0.3;          ///< upper clamp of the adaptive k2 (bounded as w_do -> 0; 1.0 stalled, docs/dwa.md)
   double clearance_cap = 0.3;   ///< metres: clearance beyond this scores as this (obstacles far away do not matter)
   double yaw_rate_share = 0.0;  ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
+  /// Share of |w - w_t| / (2 max_yaw_rate) added to the velocity cost of a candidate that reverses the turning
+  /// direction of the current yaw rate w_t (w w_t < 0): a soft, stateless form of DWB's oscillation critic,
+  /// against chattering (issue 11; not in the paper, docs/dwa.md). yaw_rate_share + yaw_reversal_share <= 1.
+  double yaw_reversal_share = 0.1;
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
   bool unknown_is_free = false; ///< treat unknown cells as free for clearance
   /// Success when the limits are valid and every other value is finite and in range; otherwise
@@ -242,6 +246,8 @@ class ClearanceCritic : public TrajectoryCritic {
   std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
   std::vector<int> disc_next_;    // per near disc: next pose index whose clearance must be computed
   std::vector<StaticBounds> bounds_;  // per pose of the candidate being scored (sized in prepare)
+  std::vector<int> open_;             // poses whose static clearance is still only bounded
+
   std::vector<double> near_speed_;    // |velocity| of each near disc, m/s
   const double* field_ = nullptr;     // this cycle's constants of static_bounds()
   int grid_width_ = 0;
@@ -250,7 +256,9 @@ class ClearanceCritic : public TrajectoryCritic {
   bool last_static_ = true;
 };
 
-/// Velocity (paper's speed(x, y)): (1 - s) (v_max - v) / (v_max - v_min) + s |w| / w_max, s = yaw_rate_share.
+/// Velocity (paper's speed(x, y)): (1 - s - c) (v_max - v) / (v_max - v_min) + s |w| / w_max, plus
+/// c |w - w_t| / (2 w_max) when w reverses the current turning direction (w w_t < 0); s = yaw_rate_share,
+/// c = yaw_reversal_share, w_t the current yaw rate (the bound stays 1).
 class VelocityCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "velocity"; }
@@ -260,6 +268,8 @@ class VelocityCritic : public TrajectoryCritic {
  private:
   DwaLimits limits_{};
   double share_ = 0.25;
+  double reversal_share_ = 0.0;
+  double w_now_ = 0.0;
 };
 
 /// Path distance (paper's dynamic(x, y)): omega = (l1 + ... + l5) / 5, the mean distance from five
@@ -346,6 +356,7 @@ class Dwa {
   std::vector<double> raw_;    // candidates x critics raw costs
   std::vector<double> cand_v_, cand_w_;
   std::vector<double> v_axis_, w_axis_;  // window_samples() of this cycle
+  std::vector<double> w_cos_, w_sin_;    // cos / sin of w dt per yaw rate sample
   std::vector<std::uint8_t> ok_;
   double sum_s_[4] = {0, 0, 0, 0};
   bool active_[4] = {false, false, false, false};

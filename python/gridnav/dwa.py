@@ -45,6 +45,9 @@ class DWAConfig:
         clearance_cap: clearance above this [m] scores as this (0.3).
         yaw_rate_share: share of |w| / max_yaw_rate in the velocity cost (0.0: any share >= 0.1 made the robot
             stall at v = 0 in narrow passages on the random maps, docs/dwa.md).
+        yaw_reversal_share: share of |w - w_t| / (2 max_yaw_rate) added to the velocity cost of a candidate that
+            reverses the current turning direction (w * w_t < 0) (0.1; not in the paper: against chattering,
+            docs/dwa.md "Smooth driving").
         lookahead: sub-goal search radius / carrot distance along the global path [m] (3.0).
         unknown_is_free: treat unknown cells as free (False).
     """
@@ -68,6 +71,7 @@ class DWAConfig:
     k2_max: float = 0.3
     clearance_cap: float = 0.3
     yaw_rate_share: float = 0.0
+    yaw_reversal_share: float = 0.1
     lookahead: float = 3.0
     unknown_is_free: bool = False
 
@@ -104,6 +108,7 @@ class DWAConfig:
         c.weights = w
         c.k2_min, c.k2_max = float(self.k2_min), float(self.k2_max)
         c.clearance_cap, c.yaw_rate_share = float(self.clearance_cap), float(self.yaw_rate_share)
+        c.yaw_reversal_share = float(self.yaw_reversal_share)
         c.lookahead, c.unknown_is_free = float(self.lookahead), bool(self.unknown_is_free)
         return c
 
@@ -144,6 +149,56 @@ def check_obstacles(obstacles: Any, name: str = "obstacles") -> Optional[np.ndar
     return arr
 
 
+def _world_path(path: Any) -> Optional[np.ndarray]:
+    """DWA.step's path: None or an (N >= 1, 2) float64 C-contiguous array. Only types and shapes are checked
+    here; the binding checks the values (finite, on the grid) in the loop that copies them."""
+    if path is None:
+        return None
+    if (type(path) is np.ndarray and path.dtype == np.float64 and path.ndim == 2 and path.shape[1] == 2
+            and path.shape[0] >= 1 and path.flags.c_contiguous):
+        return path  # the fast path of a control loop
+    arr = np.asarray(path)
+    if arr.dtype.kind in "iub":
+        # gridnav's planners return cell paths as integer (N, 2) arrays: such a path is not in metres.
+        raise TypeError(f"path must be a float (N, 2) array of world coordinates in metres, got an array of "
+                        f"dtype {arr.dtype} (cell indices? convert them with gridnav.plot.cells_to_world(grid, cells))")
+    if arr.dtype.kind != "f":
+        raise TypeError(f"path must be a numeric (N, 2) array, got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise ValueError(f"path must have shape (N, 2), got {arr.shape}")
+    if arr.shape[0] == 0:
+        raise ValueError(f"path must have at least one point, got shape {arr.shape}")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def _disc_array(obstacles: Any) -> Optional[np.ndarray]:
+    """DWA.step's obstacles: None or an (M, 5) float64 C-contiguous array (values checked by the binding)."""
+    if obstacles is None:
+        return None
+    if (type(obstacles) is np.ndarray and obstacles.dtype == np.float64 and obstacles.ndim == 2
+            and obstacles.shape[1] == 5 and obstacles.flags.c_contiguous):
+        return obstacles
+    arr = np.asarray(obstacles)
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"obstacles must be a numeric (M, 5) array, got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] != 5:
+        raise ValueError(f"obstacles must have shape (M, 5), got {arr.shape}")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def _point(value: Any, name: str, n: int) -> tuple:
+    """check_point with a fast path for the tuples, lists and float64 arrays a control loop passes."""
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (n,):
+        value = value.tolist()
+    if (type(value) is tuple or type(value) is list) and len(value) == n:
+        for v in value:
+            t = type(v)
+            if (t is not float and t is not int) or v - v != 0:  # (v - v != 0: NaN or inf)
+                return check_point(value, name, n)
+        return tuple(map(float, value))
+    return check_point(value, name, n)
+
+
 class DWA:
     """DWA local planner (C++ core). ``optimized=True`` is the paper's optimised DWA (heading, clearance,
     velocity, five-point path distance, adaptive k2, dynamic sub-goal); ``optimized=False`` is plain DWA
@@ -167,16 +222,18 @@ class DWA:
             state: (x, y, theta, v, w) in metres, radians, m/s, rad/s.
             goal: (x, y) metres.
             grid: the known static map (its distance field is cached until the grid changes).
-            path: optional (N, 2) world polyline (the global path).
+            path: optional (N, 2) float world polyline in metres (the global path). An integer array (a cell
+                path, as the planners return it) raises TypeError; a point off the grid ValueError (a path
+                that cannot be in metres on this grid). Convert cells with gridnav.plot.cells_to_world.
             obstacles: optional (M, 5) moving discs (x, y, vx, vy, radius), metres and m/s.
 
         Returns:
             DwaCommand with v, w, feasible, goal_reached, candidates, scored, rejections, k2, heading_target.
         """
-        x, y, th, v, w = check_point(state, "state", 5)
-        gx, gy = check_point(goal, "goal", 2)
+        x, y, th, v, w = _point(state, "state", 5)
+        gx, gy = _point(goal, "goal", 2)
         check_grid(grid)
-        return self._planner.step(x, y, th, v, w, gx, gy, grid, check_path(path), check_obstacles(obstacles))
+        return self._planner.step(x, y, th, v, w, gx, gy, grid, _world_path(path), _disc_array(obstacles))
 
     def best_trajectory(self) -> np.ndarray:
         """(N, 3) poses (x, y, theta) of the rollout chosen by the last step (empty when none)."""

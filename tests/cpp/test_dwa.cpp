@@ -140,6 +140,7 @@ TEST(Critics, ClearancePredictsMovingDiscs) {
 TEST(Critics, VelocityAndPathDistance) {
   DwaConfig c;
   c.yaw_rate_share = 0.5;
+  c.yaw_reversal_share = 0.0;
   CriticContext ctx;
   ctx.config = &c;
   VelocityCritic v;
@@ -147,6 +148,23 @@ TEST(Critics, VelocityAndPathDistance) {
   Pose2 p[1] = {{0, 0, 0}};
   EXPECT_NEAR(v.score({c.limits.max_speed, 0, 0.1, p, 1}), 0.0, 1e-12);
   EXPECT_NEAR(v.score({c.limits.min_speed, c.limits.max_yaw_rate, 0.1, p, 1}), 1.0, 1e-12);
+
+  // Reversing the turning direction costs c |w - w_t| / (2 w_max); turning on the same side or from w_t = 0 not.
+  c.yaw_rate_share = 0.0;
+  c.yaw_reversal_share = 0.1;
+  ctx.state = {0, 0, 0, 0.2, 0.5};
+  v.prepare(ctx);
+  const double lin = 0.9 * (c.limits.max_speed - 0.2) / (c.limits.max_speed - c.limits.min_speed);
+  EXPECT_NEAR(v.score({0.2, 0.8, 0.1, p, 1}), lin, 1e-12);
+  EXPECT_NEAR(v.score({0.2, 0.0, 0.1, p, 1}), lin, 1e-12);
+  EXPECT_NEAR(v.score({0.2, -0.5, 0.1, p, 1}), lin + 0.1 * 1.0 / 2.0, 1e-12);
+  ctx.state.w = 0.0;
+  v.prepare(ctx);
+  EXPECT_NEAR(v.score({0.2, -0.5, 0.1, p, 1}), lin, 1e-12);
+  EXPECT_LE(v.score({c.limits.min_speed, -c.limits.max_yaw_rate, 0.1, p, 1}), v.cost_bound());
+  c.yaw_rate_share = 0.5;
+  c.yaw_reversal_share = 0.6;  // the shares may not exceed 1 together
+  EXPECT_STREQ(c.validate().field, "yaw_reversal_share");
 
   Point2 path[3] = {{0, 0}, {5, 0}, {10, 0}};
   ctx.path = path;

@@ -5,6 +5,8 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import gridnav
+import gridnav.plot
+from gridnav.data import map_path
 
 
 def test_config_defaults_are_the_papers():
@@ -125,3 +127,72 @@ def test_config_errors_come_from_the_core_check():
     v.weights.heading = -0.5
     res = v.validate()
     assert not res.ok() and res.field == "weights.heading" and res.status == gridnav.Status.INVALID_ARGUMENT
+
+
+# ---- smooth driving (issue 11): the sample set, no chattering on the paper's static scene ----------------
+def _sign_changes(w: np.ndarray) -> int:
+    """How often the sign of the yaw rate flips (w = 0 steps are skipped: +, 0, - counts as one flip)."""
+    s = np.sign(w[w != 0.0])
+    return int(np.count_nonzero(s[1:] != s[:-1]))
+
+
+def test_sign_changes_counter():
+    assert _sign_changes(np.array([0.1, 0.0, -0.1, -0.2, 0.0, 0.3, 0.0])) == 2
+    assert _sign_changes(np.array([0.053, -0.053] * 5)) == 9
+    assert _sign_changes(np.zeros(4)) == 0
+
+
+@pytest.mark.parametrize("method", ["optimized-dwa", "dwa"])
+def test_static_scene_does_not_chatter(method):
+    # The paper's static scene through the public simulate() with default settings: with 20 x 20 samples and
+    # no w = 0 sample the yaw rate alternated between about +-0.053 rad/s (about 140-180 sign changes).
+    from gridnav.scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    (sx, sy), (gx, gy) = sc.start_world, sc.goal_world
+    r = gridnav.simulate(sc.grid, (sx, sy, math.atan2(gy - sy, gx - sx)), (gx, gy), method=method)
+    assert r.success, r.reason
+    w = r.trajectory[1:, 4]
+    assert len(w) > 500
+    assert _sign_changes(w) <= 10
+    assert np.count_nonzero(w == 0.0) > len(w) // 4  # it does drive straight
+
+
+def test_sample_set_holds_zero_yaw_rate_and_the_current_command():
+    g = gridnav.Grid(np.zeros((60, 60), bool), resolution=0.1)
+    dwa = gridnav.DWA()
+    for state in [(2.0, 2.0, 0.3, 0.137, 0.4321), (3.0, 3.0, -1.0, 0.3, -0.9876), (3.0, 2.0, 2.0, 0.0, 0.0)]:
+        c = dwa.step(state, (5.5, 5.5), g)
+        t = dwa.candidate_table()
+        assert t.shape == (c.candidates, 7)
+        assert ((t[:, 0] == state[3]) & (t[:, 1] == state[4])).any(), "the current command is a candidate"
+        vs = np.unique(t[:, 0])
+        assert set(vs) == set(t[t[:, 1] == 0.0, 0]), "w = 0 with every sampled v"
+    # default counts: 19 x 21, both odd, so that w = 0 and the current v are grid values (399 in steady state)
+    assert (gridnav.DWAConfig().v_samples, gridnav.DWAConfig().w_samples) == (19, 21)
+
+
+# ---- a path that cannot be in metres on the grid (issue 13) ------------------------------------------------
+def test_step_refuses_a_cell_path():
+    g = gridnav.load_map(map_path("ros/turtlebot3_world/map.yaml"))  # origin (-10, -10), 5 cm
+    cells = gridnav.AStar().plan(g.inflate(0.15), g.world_to_cell(-1.6, -0.55), g.world_to_cell(1.6, 0.55))
+    assert cells.found
+    dwa = gridnav.DWA(gridnav.DWAConfig(robot_radius=0.105, max_speed=0.22))
+    state, goal = (-1.6, -0.55, 0.0, 0.0, 0.0), (1.6, 0.55)
+    with pytest.raises(TypeError, match=r"metres.*int.*cells_to_world"):
+        dwa.step(state, goal, g, path=np.asarray(cells.path))  # integer (N, 2) cell indices
+    with pytest.raises(TypeError, match="metres"):
+        dwa.step(state, goal, g, path=[[165, 190], [170, 195]])  # a list of integer pairs is cells too
+    with pytest.raises(ValueError, match=r"path point 0 \(168, 188\) is outside the grid \(x -10 \.\. 9\.2 m"):
+        dwa.step(state, goal, g, path=np.asarray(cells.path, dtype=float))  # cells given as floats
+    world = gridnav.plot.cells_to_world(g, cells.path)
+    c = dwa.step(state, goal, g, path=world)  # the same path in metres is accepted
+    assert c.feasible and c.subgoal_index >= 1
+    with pytest.raises(ValueError, match="path contains NaN"):
+        dwa.step(state, goal, g, path=np.array([[0.0, 0.0], [np.nan, 1.0]]))
+    with pytest.raises(ValueError, match="at least one point"):
+        dwa.step(state, goal, g, path=np.zeros((0, 2)))
+    with pytest.raises(ValueError, match=r"obstacles radius \(column 4\) must be >= 0, got -0\.5"):
+        dwa.step(state, goal, g, obstacles=np.array([[0.0, 0.0, 0.0, 0.0, -0.5]]))
+    with pytest.raises(ValueError, match="obstacles contains NaN"):
+        dwa.step(state, goal, g, obstacles=[[0.0, 0.0, np.inf, 0.0, 0.5]])
