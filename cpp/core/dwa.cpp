@@ -288,6 +288,13 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   oy_ = ctx.grid->origin().y;
   inv_res_ = 1.0 / ctx.grid->resolution();
   near_.clear();
+  // Sized for every disc given (the near ones vary from cycle to cycle): no allocation per cycle.
+  const std::size_t nd = static_cast<std::size_t>(ctx.disc_count > 0 ? ctx.disc_count : 0);
+  if (near_.capacity() < nd) {
+    near_.reserve(nd);
+    disc_next_.reserve(nd);
+    near_speed_.reserve(nd);
+  }
   const DwaConfig& c = *ctx.config;
   const double reach = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time +
                        c.robot_radius + c.clearance_cap;
@@ -538,6 +545,12 @@ double VelocityCritic::score(const TrajectoryView& t) {
 bool PathDistanceCritic::prepare(const CriticContext& ctx) {
   local_.clear();
   if (ctx.path == nullptr || ctx.path_size < 1) return false;
+  // Sized for the whole path once (the pruned pieces vary from cycle to cycle): no allocation per cycle.
+  const std::size_t cap = static_cast<std::size_t>(ctx.path_size) + 1;
+  if (local_.capacity() < 2 * cap) local_.reserve(2 * cap);
+  if (ahead_.capacity() < 2 * cap) ahead_.reserve(2 * cap);
+  if (order_.capacity() < cap) order_.reserve(cap);
+  if (seg_d_.capacity() < cap) seg_d_.reserve(cap);
   const DwaConfig& c = *ctx.config;
   const Point2 pos{ctx.state.x, ctx.state.y};
   if (ctx.path_size == 1) {

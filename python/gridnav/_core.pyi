@@ -969,6 +969,12 @@ class DwaConfig:
     @yaw_rate_share.setter
     def yaw_rate_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def yaw_reversal_share(self) -> float:
+        ...
+    @yaw_reversal_share.setter
+    def yaw_reversal_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class DwaCommand:
     """
     Output of one DWA control cycle.

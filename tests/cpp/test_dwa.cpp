@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -561,4 +562,41 @@ TEST(DwaExactCollision, ChosenRolloutsNeverTouchObstaclesOnAFineMap) {
     ASSERT_GE(clearance_exact(g, {s.x, s.y}, 1.0), c.robot_radius) << "collision at step " << steps;
   }
   EXPECT_GT(steps, 20);
+}
+
+// ---- no heap allocation per control cycle -------------------------------------------------------------
+namespace {
+std::size_t g_allocations = 0;  // counted by the replaced global operator new below (this test binary only)
+}  // namespace
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  std::abort();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+TEST(DwaNoHeap, StepAllocatesNothingAfterTheFirstCycleOnAMap) {
+  // Fine map with pillars, a path, moving discs: after the first cycle (distance field, run lengths, buffers
+  // sized for this map, path length and number of discs), steps allocate nothing.
+  Grid g(120, 80, 0.05);
+  for (int p = 0; p < 6; ++p)
+    for (int y = 10 + 10 * (p % 2); y < 40; ++y)
+      for (int x = 15 + 17 * p; x < 22 + 17 * p; ++x) g.set(x, y, kOccupied);
+  for (bool optimized : {true, false}) {
+    Dwa dwa(DwaConfig(), optimized);
+    const Point2 path[] = {{0.3, 2.0}, {2.0, 1.2}, {3.5, 2.6}, {5.7, 2.0}};
+    const MovingDisc discs[] = {{2.5, 3.0, 0.1, -0.1, 0.25}, {4.0, 1.0, -0.2, 0.0, 0.25}};
+    DwaCommand cmd;
+    UnicycleState s{0.3, 2.0, 0.0, 0.0, 0.0};
+    ASSERT_EQ(dwa.step(s, {5.7, 2.0}, g, path, 4, discs, 2, &cmd), Status::Success);
+    const std::size_t before = g_allocations;
+    for (int k = 0; k < 100; ++k) {
+      ASSERT_EQ(dwa.step(s, {5.7, 2.0}, g, path, 4, discs, 2, &cmd), Status::Success);
+      Pose2 p[1];
+      rollout(s, cmd.v, cmd.w, 0.1, 1, p);
+      s = {p[0].x, p[0].y, p[0].theta, cmd.v, cmd.w};
+    }
+    EXPECT_EQ(g_allocations, before) << (optimized ? "optimised" : "plain");
+  }
 }
