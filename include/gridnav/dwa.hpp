@@ -208,13 +208,13 @@ class HeadingCritic : public TrajectoryCritic {
 /// its predicted position at that pose's time. A pose in contact rejects the candidate when the robot could
 /// not brake before it (Fox et al.'s admissibility: travelled arc <= v^2 / (2 a_v) + |v| dt); later
 /// contacts score the full cap.
-/// Exact below the cap: the static clearance of a pose is the distance field's rigorous lower bound where that
-/// bound is at least robot_radius + clearance_cap (it cannot change the score there), and the exact
-/// point-to-square distance (ExactClearance, or clearance_exact's scan without it) otherwise, so the score and
-/// every collision decision are those of the exact geometry. Poses are skipped only where a 1-Lipschitz
-/// bound proves them irrelevant: consecutive poses are at most |v| dt apart (chord <= arc), so a pose whose
-/// static clearance is c >= cap proves the next floor((c - cap) / (|v| dt)) poses >= cap; a disc's
-/// clearance changes by at most (|v| + |v_disc|) dt per pose.
+/// Exact below the cap: the score and every collision decision are those of the exact point-to-square geometry
+/// (tests/cpp/test_dwa.cpp compares it pose by pose with clearance_exact). Per pose the distance field gives
+/// rigorous bounds (distance_lower_bound / distance_upper_bound); the exact distance (ExactClearance, or
+/// clearance_exact's window scan without it) is computed only where it decides something: a pose whose lower
+/// bound is <= 0 (contact?), and, for the minimum, the poses whose lower bound is below the best value known
+/// (branch and bound). Poses are skipped where a 1-Lipschitz bound proves them irrelevant: consecutive poses are
+/// at most |v| dt apart (chord <= arc), and a disc's clearance changes by at most (|v| + |v_disc|) dt per pose.
 class ClearanceCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "clearance"; }

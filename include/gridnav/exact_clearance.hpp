@@ -43,8 +43,9 @@ class ExactClearance {
   /// nearest blocked cell square or the grid border, capped at max_m; 0 outside the grid or when max_m <= 0.
   /// Same value as clearance_exact_cell(grid, qx, qy, max_m, unknown_is_free) on the grid it was computed from,
   /// except that max_m is also capped at kMaxCells cells (the run lengths' range; 3.2 km at 5 cm cells).
-  /// `upper_m`, when given, must be an upper bound of the distance to the nearest blocked square (for example
-  /// distance_upper_bound() from the distance field); it only narrows the column scan, the result is the same.
+  /// `upper_m`, when given, must be an upper bound of the result (of the distance to the nearest blocked square,
+  /// for example distance_upper_bound() from the distance field, or of the border distance); it only narrows the
+  /// column scan, the result is the same.
   double clearance_cell(double qx, double qy, double max_m, double upper_m = 1e300) const;
   /// Largest cap (cells) clearance_cell() honours.
   static constexpr double kMaxCells = 65533.0;
