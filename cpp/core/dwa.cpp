@@ -529,7 +529,7 @@ double ClearanceCritic::score(const TrajectoryView& t) {
 bool VelocityCritic::prepare(const CriticContext& ctx) {
   limits_ = ctx.config->limits;
   share_ = ctx.config->yaw_rate_share;
-  reversal_share_ = ctx.config->yaw_reversal_share;
+  reversal_share_ = use_reversal_cost ? ctx.config->yaw_reversal_share : 0.0;
   w_now_ = std::isfinite(ctx.state.w) ? ctx.state.w : 0.0;
   return true;
 }
@@ -791,6 +791,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   heading_.weight = config_.weights.heading;
   clearance_.weight = out->k2;
   velocity_.weight = config_.weights.velocity;
+  velocity_.use_reversal_cost = optimized_;  // plain DWA: the textbook velocity term
   path_.weight = config_.weights.path;
   bool active[4];
   for (int j = 0; j < 3; ++j) active[j] = critics_[j]->prepare(ctx);

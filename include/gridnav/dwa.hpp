@@ -85,7 +85,8 @@ struct DwaConfig {
   double yaw_rate_share = 0.0;  ///< share of |w| / max_yaw_rate in the velocity cost (rest: (v_max - v) / v_range)
   /// Share of |w - w_t| / (2 max_yaw_rate) added to the velocity cost of a candidate that reverses the turning
   /// direction of the current yaw rate w_t (w w_t < 0): a soft, stateless form of DWB's oscillation critic,
-  /// against chattering (issue 11; not in the paper, docs/dwa.md). yaw_rate_share + yaw_reversal_share <= 1.
+  /// against chattering (issue 11; not in the paper, docs/dwa.md). Optimised DWA only, as weights.path: the plain
+  /// DWA stays the textbook baseline. yaw_rate_share + yaw_reversal_share <= 1.
   double yaw_reversal_share = 0.1;
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
   bool unknown_is_free = false; ///< treat unknown cells as free for clearance
@@ -261,6 +262,7 @@ class ClearanceCritic : public TrajectoryCritic {
 /// c = yaw_reversal_share, w_t the current yaw rate (the bound stays 1).
 class VelocityCritic : public TrajectoryCritic {
  public:
+  bool use_reversal_cost = true;  ///< apply config.yaw_reversal_share (the Dwa sets it: optimised DWA only)
   const char* name() const override { return "velocity"; }
   bool prepare(const CriticContext& ctx) override;
   double score(const TrajectoryView& t) override;

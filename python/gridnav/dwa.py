@@ -47,7 +47,7 @@ class DWAConfig:
             stall at v = 0 in narrow passages on the random maps, docs/dwa.md).
         yaw_reversal_share: share of |w - w_t| / (2 max_yaw_rate) added to the velocity cost of a candidate that
             reverses the current turning direction (w * w_t < 0) (0.1; not in the paper: against chattering,
-            docs/dwa.md "Smooth driving").
+            docs/dwa.md "Smooth driving"). Optimised DWA only, like path_weight.
         lookahead: sub-goal search radius / carrot distance along the global path [m] (3.0).
         unknown_is_free: treat unknown cells as free (False).
     """
