@@ -13,7 +13,7 @@
    between the pillars, each with its disc 0.01-0.3 m from the nearest obstacle (where the exact clearance
    computations of the critic are needed).
 
-    .venv/bin/python bench/bench_dwa.py [--steps 300] [--write]
+    .venv/bin/python bench/bench_dwa.py [--steps 300] [--repeat 5] [--write]
 """
 
 from __future__ import annotations
@@ -136,24 +136,31 @@ def make_tb3_scene(n_states: int = 300, seed: int = 2):
     return grid, cfg, path, goal, states
 
 
-def time_steps(cfg, opt: bool, states, goal, grid, path, discs):
-    """Median ms of DWA.step over the states (after one warm-up step that builds the map's caches) and the
-    mean number of candidates per step."""
-    dwa = gridnav.DWA(cfg, optimized=opt)
-    dwa.step(states[0], goal, grid, path, discs)
-    ts, cands = [], 0
-    for s in states:
-        t0 = time.perf_counter()
-        c = dwa.step(s, goal, grid, path, discs)
-        ts.append(time.perf_counter() - t0)
-        cands += c.candidates
-    return statistics.median(ts) * 1e3, cands / len(states)
+def time_methods(cfg, states, goal, grid, path, discs, repeat: int):
+    """{optimized: (median ms of DWA.step, mean candidates per step)}: every state is stepped `repeat` times
+    per method, the methods alternating per repetition (a burst of other jobs on the shared machine then hits
+    both), and the median is taken over all the steps of a method. One warm-up step first builds the map's
+    caches (distance field, exact-clearance index)."""
+    planners = {opt: gridnav.DWA(cfg, optimized=opt) for opt in (True, False)}
+    times = {opt: [] for opt in planners}
+    cands = {opt: 0 for opt in planners}
+    for dwa in planners.values():
+        dwa.step(states[0], goal, grid, path, discs)
+    for _ in range(repeat):
+        for opt, dwa in planners.items():
+            for s in states:
+                t0 = time.perf_counter()
+                c = dwa.step(s, goal, grid, path, discs)
+                times[opt].append(time.perf_counter() - t0)
+                cands[opt] += c.candidates
+    return {opt: (statistics.median(times[opt]) * 1e3, cands[opt] / len(times[opt])) for opt in planners}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--pr-steps", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=5, help="repetitions of every state per method (default 5)")
     ap.add_argument("--write", action="store_true", help="write the DWA step section of bench/RESULTS.md")
     a = ap.parse_args()
     load = os.getloadavg()[0]
@@ -165,9 +172,10 @@ def main() -> None:
     states = [(2.0 + rng.uniform(0, 0.5), 10.0 + rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5),
                rng.uniform(0.05, 0.25), rng.uniform(-0.5, 0.5)) for _ in range(a.steps)]
     rows = []
+    timed = time_methods(cfg, states, goal, grid, path, discs, a.repeat)
     for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
-        ms, cands = time_steps(cfg, opt, states, goal, grid, path, discs)
-        rows.append((name, ms, len(states), cands))
+        ms, cands = timed[opt]
+        rows.append((name, ms, len(states) * a.repeat, cands))
     ob = np.vstack([boundary_points(grid, occ), discs[:, :2]])
     ts = []
     pr_cfg = dataclasses.replace(cfg, v_samples=20, w_samples=20)  # its own sampler: 400 evenly spaced
@@ -186,9 +194,10 @@ def main() -> None:
     print(table)
     tgrid, tcfg, tpath, tgoal, tstates = make_tb3_scene(a.steps)
     trows = []
+    timed = time_methods(tcfg, tstates, tgoal, tgrid, tpath, None, a.repeat)
     for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
-        ms, cands = time_steps(tcfg, opt, tstates, tgoal, tgrid, tpath, None)
-        trows.append((name, ms, len(tstates), cands))
+        ms, cands = timed[opt]
+        trows.append((name, ms, len(tstates) * a.repeat, cands))
     tlines = ["| implementation | median ms / step | steps timed | candidates / step |", "|---|---|---|---|"]
     for name, ms, n, cands in trows:
         tlines.append(f"| {name} | {ms:.3f} | {n} | {cands:.0f} |")
@@ -203,7 +212,8 @@ def main() -> None:
             "grid). The map's distance field and exact-clearance index are built once per map (not timed). Machine: "
             f"{platform.machine()}, {os.cpu_count()} cores shared with other jobs, Python {platform.python_version()}; "
             f"load average {load:.1f} at the start, {load_end:.1f} at the end (numbers are noisy; instruction "
-            "counts in docs/dwa.md).\n\n"
+            f"counts in docs/dwa.md). Every state is stepped {a.repeat} times per method, the two methods alternating; "
+            "medians over all those steps.\n\n"
             "Random scene: 20 m x 20 m map at 0.05 m (400 x 400 cells, ~10% blocked by random rectangles), 10 moving "
             "discs, a 321-point global path (target: median <= 0.1 ms).\n\n"
             f"{table}\n\n"

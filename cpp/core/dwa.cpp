@@ -317,6 +317,10 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   res_ = ctx.grid->resolution();
   radius_ = c.robot_radius;
   exact_within_ = c.robot_radius + c.clearance_cap;
+  // The field's bounds are about 1.6 cells wide: on cells as large as the exact query's reach (1 m cells for
+  // a 0.2 m robot) every pose would be undecided, so it is queried exactly at once, and the Lipschitz skipping
+  // then works from exact values.
+  exact_first_ = res_ >= 0.5 * exact_within_;
   return true;
 }
 
@@ -352,6 +356,11 @@ inline void ClearanceCritic::static_bounds(double x, double y, StaticBounds* b) 
     return;
   }
   b->upper = distance_upper_bound(d, off, res_);
+  if (exact_first_) {  // coarse cells: the field's bounds are useless, the exact query is cheap (a few columns)
+    b->lo = b->hi = exact_static(*b, ctx_.config->clearance_cap);
+    b->exact = true;
+    return;
+  }
   b->lo = std::min(lb, border) - radius_;
   b->hi = std::min(b->upper, border) - radius_ + 1e-12;  // (rounding: stay an upper bound of the exact value)
 }
