@@ -52,7 +52,7 @@ std::vector<Point2> as_world_path(const py::object& o, const Grid& g) {
       throw py::value_error("path point " + std::to_string(i) + " (" + num(p.x) + ", " + num(p.y) +
                             ") is outside the grid (x " + num(xmin) + " .. " + num(xmax) + " m, y " + num(ymin) + " .. " +
                             num(ymax) + " m): the path must be world coordinates in metres on this grid (a path of "
-                            "cell indices converts with gridnav.plot.cells_to_world(grid, cells))");
+                            "cell indices converts with grid.cells_to_world(cells))");
     }
   }
   return pts;

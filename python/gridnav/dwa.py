@@ -161,7 +161,7 @@ def _world_path(path: Any) -> Optional[np.ndarray]:
     if arr.dtype.kind in "iub":
         # gridnav's planners return cell paths as integer (N, 2) arrays: such a path is not in metres.
         raise TypeError(f"path must be a float (N, 2) array of world coordinates in metres, got an array of "
-                        f"dtype {arr.dtype} (cell indices? convert them with gridnav.plot.cells_to_world(grid, cells))")
+                        f"dtype {arr.dtype} (cell indices? convert them with grid.cells_to_world(cells))")
     if arr.dtype.kind != "f":
         raise TypeError(f"path must be a numeric (N, 2) array, got dtype {arr.dtype}")
     if arr.ndim != 2 or arr.shape[1] != 2:
@@ -224,7 +224,7 @@ class DWA:
             grid: the known static map (its distance field is cached until the grid changes).
             path: optional (N, 2) float world polyline in metres (the global path). An integer array (a cell
                 path, as the planners return it) raises TypeError; a point off the grid ValueError (a path
-                that cannot be in metres on this grid). Convert cells with gridnav.plot.cells_to_world.
+                that cannot be in metres on this grid). Convert cells with grid.cells_to_world(cells).
             obstacles: optional (M, 5) moving discs (x, y, vx, vy, radius), metres and m/s.
 
         Returns:

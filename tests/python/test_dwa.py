@@ -181,13 +181,13 @@ def test_step_refuses_a_cell_path():
     assert cells.found
     dwa = gridnav.DWA(gridnav.DWAConfig(robot_radius=0.105, max_speed=0.22))
     state, goal = (-1.6, -0.55, 0.0, 0.0, 0.0), (1.6, 0.55)
-    with pytest.raises(TypeError, match=r"metres.*int.*cells_to_world"):
+    with pytest.raises(TypeError, match=r"metres.*int.*grid.cells_to_world"):
         dwa.step(state, goal, g, path=np.asarray(cells.path))  # integer (N, 2) cell indices
     with pytest.raises(TypeError, match="metres"):
         dwa.step(state, goal, g, path=[[165, 190], [170, 195]])  # a list of integer pairs is cells too
     with pytest.raises(ValueError, match=r"path point 0 \(168, 188\) is outside the grid \(x -10 \.\. 9\.2 m"):
         dwa.step(state, goal, g, path=np.asarray(cells.path, dtype=float))  # cells given as floats
-    world = gridnav.plot.cells_to_world(g, cells.path)
+    world = g.cells_to_world(cells.path)
     c = dwa.step(state, goal, g, path=world)  # the same path in metres is accepted
     assert c.feasible and c.subgoal_index >= 1
     with pytest.raises(ValueError, match="path contains NaN"):
