@@ -21,6 +21,7 @@ void bind_octomap(py::module_& m);
 #endif
 void bind_distance_field(py::module_& m);
 void bind_dwa(py::module_& m);
+void bind_navigator(py::module_& m);
 
 /// (N, 2) array of cell coordinates (int64) from a cell path.
 py::array_t<std::int64_t> cells_to_array(const std::vector<gridnav::Cell2>& path);

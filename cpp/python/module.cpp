@@ -17,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
 #endif
   gridnav_py::bind_distance_field(m);
   gridnav_py::bind_dwa(m);
+  gridnav_py::bind_navigator(m);
 }

@@ -13,7 +13,9 @@ from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
 from .octomap import load_octomap
 from .dwa import DWA, DWAConfig
+from .navigator import Navigator, NavigatorConfig
 from .simulate import SimulationResult, simulate
+from . import robots
 from . import registry
 
 __version__ = "0.1.0"
@@ -30,6 +32,8 @@ __all__ = [
     "DWA",
     "DWAConfig",
     "Grid",
+    "Navigator",
+    "NavigatorConfig",
     "HHO",
     "PathMetrics",
     "PlanResult",
@@ -48,4 +52,5 @@ __all__ = [
     "shortcut_path",
     "simulate",
     "registry",
+    "robots",
 ]

@@ -130,24 +130,33 @@ def test_long_moves_keep_the_inflated_clearance():
     # A 24-neighbour knight move (7, 13) -> (9, 12) threads the 1 m gap between the corners of blocks at
     # x = 7 (y = 11..12) and x = 9 (y = 13) at 0.224 m from both corners: clear of the 0.2 m robot radius
     # but not of the 0.4 m (robot radius + inflation) the global path is planned for; the DWA circled there.
-    from gridnav.simulate import _repair, _segment_clear
+    # The Navigator repairs such moves with the exact segment test (path_smoothing's segment_clear).
+    from types import SimpleNamespace
 
     occ = np.zeros((20, 20), bool)
     occ[11:13, 7] = True
     occ[13, 9] = True
     g = gridnav.Grid(occ, resolution=1.0)
-    inflated = g.inflate(0.4)
-    cells = np.array([[7.0, 13.0], [9.0, 12.0]])
-    wa, wb = (np.array(g.cell_to_world(*c)) for c in cells)
-    assert _segment_clear(g, wa, wb, 0.2) and not _segment_clear(g, wa, wb, 0.4)
-    assert len(_repair(cells, inflated, g, 0.2)) == 2            # radius only: the grazing move is kept
-    fixed = _repair(cells, inflated, g, 0.4)
-    assert len(fixed) > 2 and (fixed[0] == cells[0]).all() and (fixed[-1] == cells[-1]).all()
-    for a, b in zip(fixed[:-1], fixed[1:]):
-        assert _segment_clear(g, np.array(g.cell_to_world(*a)), np.array(g.cell_to_world(*b)), 0.4)
-    # simulate() repairs with the inflated radius: every segment of its global path keeps 0.4 m
+    assert gridnav._core.segment_clear(g, 7, 13, 9, 12, 0.2) and not gridnav._core.segment_clear(g, 7, 13, 9, 12, 0.4)
+
+    class Knight:  # a global planner that returns exactly the knight move
+        def plan(self, grid, start, goal):
+            return SimpleNamespace(found=True, path=np.array([[7, 13], [9, 12]]))
+
+    for inflation, kept in ((0.0, True), (0.2, False)):
+        nav = gridnav.Navigator(g, global_planner=Knight(), nav_config=gridnav.NavigatorConfig(inflation_m=inflation))
+        nav.set_goal((9.5, 12.5))
+        out = nav.step((7.5, 13.5, 0.0, 0.0, 0.0))
+        assert "planned" in out.events
+        p = nav.path
+        assert (len(p) == 2) == kept
+        for a, b in zip(p[:-1], p[1:]):
+            (ax, ay), (bx, by) = g.world_to_cell(*a), g.world_to_cell(*b)
+            assert gridnav._core.segment_clear(g, ax, ay, bx, by, (0.2 + inflation) - 1e-9)
+    # simulate() plans for the inflated radius: every segment of its global path keeps 0.4 m
     r = gridnav.simulate(g, (7.5, 13.5, 0.0), (18.5, 1.5), method="optimized-dwa", obstacles=0, max_time_s=1.0)
     p = r.global_path
     assert len(p) > 2
-    for a, b in zip(p[:-1], p[1:]):  # start and goal are cell centres; the first move is the knight move
-        assert _segment_clear(g, a, b, 0.4 - 1e-9)
+    for a, b in zip(p[:-1], p[1:]):
+        (ax, ay), (bx, by) = g.world_to_cell(*a), g.world_to_cell(*b)
+        assert gridnav._core.segment_clear(g, ax, ay, bx, by, 0.4 - 1e-9)
