@@ -81,6 +81,21 @@ class DWAConfig:
                     raise TypeError(f"{f.name} must be a number, got {val!r}")
         raise_if_invalid(self._core_unchecked().validate(), dataclasses.asdict(self), _CORE_NAMES)
 
+    @classmethod
+    def preset(cls, name: str, **overrides: Any) -> "DWAConfig":
+        """A real robot's configuration (``DWAConfig.presets()`` lists them; sources in gridnav.robots),
+        with DWAConfig fields in `overrides` applied on top."""
+        from .robots import preset
+
+        return preset(name, **overrides)
+
+    @staticmethod
+    def presets() -> tuple:
+        """Names of the presets ("paper", "turtlebot3_burger", "turtlebot3_waffle", ...)."""
+        from .robots import preset_names
+
+        return preset_names()
+
     def to_core(self) -> "_core.DwaConfig":
         """The equivalent C++ configuration (valid: the constructor checked it)."""
         return self._core_unchecked()
