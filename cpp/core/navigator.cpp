@@ -629,25 +629,75 @@ int Navigator::prepare_discs(const MovingDisc* discs, int n) {
 }
 
 // ---- the control cycle ---------------------------------------------------------------------------
+bool Navigator::input_ok(const NavInput& in) const {
+  const UnicycleState& s = in.state;
+  if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || in.sensed_count < 0 ||
+      in.disc_count < 0 || (in.sensed_count > 0 && in.sensed_cells == nullptr) ||
+      (in.disc_count > 0 && in.discs == nullptr))
+    return false;
+  for (int i = 0; i < in.sensed_count; ++i)
+    if (!known_.in_bounds(in.sensed_cells[i].x, in.sensed_cells[i].y)) return false;
+  for (int i = 0; i < in.disc_count; ++i) {
+    const MovingDisc& d = in.discs[i];
+    if (!finite(d.x) || !finite(d.y) || !finite(d.vx) || !finite(d.vy) || !finite(d.radius) || d.radius < 0.0)
+      return false;
+  }
+  return true;
+}
+
+bool Navigator::plan_initial(const UnicycleState& s, NavOutput* out) {
+  // Start and goal are checked against the map and its inflation first, each failure with its reason.
+  const Point2 pos{s.x, s.y};
+  Cell2 sc, gc;
+  bool ss = false, gs = false;
+  NavFailure f = classify(pos, false, &sc, &ss);
+  if (f == NavFailure::None) f = classify(Point2{goal_.x, goal_.y}, true, &gc, &gs);
+  if (f == NavFailure::None) {
+    if (gs) {
+      const Point2 g = known_.cell_to_world(gc.x, gc.y);
+      goal_.x = g.x;
+      goal_.y = g.y;
+      out->events |= kNavGoalSnapped;
+    }
+    if (ss) out->events |= kNavStartSnapped;
+    goal_cell_ = gc;
+    const Status st = plan_from(pos, sc, ss);
+    initial_expansions_ = plan_.expansions;
+    if (st != Status::Success) {
+      f = (st == Status::BudgetExceeded || st == Status::InvalidArgument) ? NavFailure::PlannerError : NavFailure::NoPath;
+      std::snprintf(message_, sizeof message_, "the global planner (%s) found no path: %s",
+                    planner_ ? planner_->name() : "none", plan_.message.c_str());
+    }
+  }
+  if (f != NavFailure::None) {
+    fail(f, out);
+    return false;
+  }
+  planned_ = true;
+  out->events |= kNavPlanned;
+  last_replan_s_ = time_s();
+  reset_progress(s);
+  return true;
+}
+
+void Navigator::end_recovery(const UnicycleState& s, NavOutput* out) {
+  // nav2's tree recomputes the path after a recovery; the progress checker restarts.
+  out->events |= kNavRecoveryDone;
+  active_ = RecoveryKind::None;
+  out->recovery = RecoveryKind::None;
+  state_ = NavState::Navigating;
+  replan(Point2{s.x, s.y}, out);
+  reset_progress(s);
+}
+
 Status Navigator::step(const NavInput& in, NavOutput* out) {
   if (out == nullptr) return Status::InvalidArgument;
   *out = NavOutput();
   out->message = message_;
+  if (!config_ok_.ok() || known_.empty() || !input_ok(in)) return Status::InvalidArgument;
   const UnicycleState& s = in.state;
-  if (!config_ok_.ok() || known_.empty()) return Status::InvalidArgument;
-  if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || in.sensed_count < 0 ||
-      in.disc_count < 0 || (in.sensed_count > 0 && in.sensed_cells == nullptr) ||
-      (in.disc_count > 0 && in.discs == nullptr))
-    return Status::InvalidArgument;
-  for (int i = 0; i < in.sensed_count; ++i)
-    if (!known_.in_bounds(in.sensed_cells[i].x, in.sensed_cells[i].y)) return Status::InvalidArgument;
-  for (int i = 0; i < in.disc_count; ++i) {
-    const MovingDisc& d = in.discs[i];
-    if (!finite(d.x) || !finite(d.y) || !finite(d.vx) || !finite(d.vy) || !finite(d.radius) || d.radius < 0.0)
-      return Status::InvalidArgument;
-  }
-  ++cycles_;
   const Point2 pos{s.x, s.y};
+  ++cycles_;
 
   // 1. Sense: new obstacle cells update the known and the planning map.
   if (in.sensed_count > 0 && update_planning_map(in.sensed_cells, in.sensed_count)) out->events |= kNavMapUpdated;
@@ -659,41 +709,14 @@ Status Navigator::step(const NavInput& in, NavOutput* out) {
     return Status::Success;
   }
 
-  // 2. The initial plan (start and goal checked against the map and its inflation first).
+  // 2. The initial plan; 3. later, a replan when newly sensed cells block the path ahead (or periodically).
   if (!planned_) {
-    Cell2 sc, gc;
-    bool ss = false, gs = false;
-    NavFailure f = classify(pos, false, &sc, &ss);
-    if (f == NavFailure::None) f = classify(Point2{goal_.x, goal_.y}, true, &gc, &gs);
-    if (f == NavFailure::None) {
-      if (gs) {
-        const Point2 g = known_.cell_to_world(gc.x, gc.y);
-        goal_.x = g.x;
-        goal_.y = g.y;
-        out->events |= kNavGoalSnapped;
-      }
-      if (ss) out->events |= kNavStartSnapped;
-      goal_cell_ = gc;
-      const Status st = plan_from(pos, sc, ss);
-      initial_expansions_ = plan_.expansions;
-      if (st != Status::Success) {
-        f = (st == Status::BudgetExceeded || st == Status::InvalidArgument) ? NavFailure::PlannerError : NavFailure::NoPath;
-        std::snprintf(message_, sizeof message_, "the global planner (%s) found no path: %s",
-                      planner_ ? planner_->name() : "none", plan_.message.c_str());
-      }
-    }
-    if (f != NavFailure::None) {
-      fail(f, out);
+    if (!plan_initial(s, out)) {
       brake(s, out);
       out->state = state_;
       return Status::Success;
     }
-    planned_ = true;
-    out->events |= kNavPlanned;
-    last_replan_s_ = time_s();
-    reset_progress(s);
   } else if (state_ == NavState::Navigating) {
-    // 3. Replan when newly sensed cells block the path ahead, or periodically.
     bool need = false;
     if ((out->events & kNavMapUpdated) && remaining_path_blocked(pos)) {
       out->events |= kNavPathBlocked;
@@ -718,20 +741,14 @@ Status Navigator::step(const NavInput& in, NavOutput* out) {
     return Status::Success;
   }
 
-  // 5. A running recovery behaviour; when it ends, replan from where the robot is (nav2's BT recomputes the
-  //    path after a recovery) and restart the progress checker.
+  // 5. A running recovery behaviour.
   if (state_ == NavState::Recovering) {
     if (run_recovery(in, out)) {
       out->events |= kNavRecovering;
       out->state = state_;
       return Status::Success;
     }
-    out->events |= kNavRecoveryDone;
-    active_ = RecoveryKind::None;
-    out->recovery = RecoveryKind::None;
-    state_ = NavState::Navigating;
-    replan(pos, out);
-    reset_progress(s);
+    end_recovery(s, out);
   }
 
   // 6. Progress checker and oscillation detector: start the next recovery, or give up when all are used.
@@ -754,16 +771,10 @@ Status Navigator::step(const NavInput& in, NavOutput* out) {
       out->state = state_;
       return Status::Success;
     }
-    // A behaviour with nothing to do (e.g. a zero spin angle) ends at once.
-    out->events |= kNavRecoveryDone;
-    active_ = RecoveryKind::None;
-    out->recovery = RecoveryKind::None;
-    state_ = NavState::Navigating;
-    replan(pos, out);
-    reset_progress(s);
+    end_recovery(s, out);  // a behaviour with nothing to do (e.g. a zero spin angle) ends at once
   }
 
-  // 7. The DWA follows the path.
+  // 7. The DWA follows the path (with the discs, their margin and bounce images).
   const int nd = (config_.disc_margin_m > 0.0 || config_.predict_bounces) ? prepare_discs(in.discs, in.disc_count) : -1;
   const Status st = dwa_.step(s, Point2{goal_.x, goal_.y}, known_, path_.data(), static_cast<int>(path_.size()),
                               nd >= 0 ? discs_.data() : in.discs, nd >= 0 ? nd : in.disc_count, &out->dwa);

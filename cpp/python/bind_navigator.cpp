@@ -162,6 +162,12 @@ RecoveryKind recovery_from(const std::string& s) {
   throw py::value_error("recovery must be one of spin, wait, back_up, got '" + s + "'");
 }
 
+// A NavOutput as Python sees it: the message is copied (NavOutput::message points into the navigator).
+struct PyNavOutput {
+  NavOutput out;
+  std::string message;
+};
+
 // The Python-facing navigator: the C++ Navigator with its planner.
 struct PyNavigator {
   PlannerHolder holder;
@@ -252,23 +258,24 @@ void bind_config(py::module_& m) {
 }
 
 void bind_output(py::module_& m) {
-  py::class_<NavOutput>(m, "NavOutput", "What one Navigator control cycle produced.")
-      .def_readonly("v", &NavOutput::v, "commanded linear speed, m/s")
-      .def_readonly("w", &NavOutput::w, "commanded yaw rate, rad/s")
-      .def_property_readonly("state", [](const NavOutput& o) { return nav_state_name(o.state); },
+  py::class_<PyNavOutput>(m, "NavOutput", "What one Navigator control cycle produced.")
+      .def_property_readonly("v", [](const PyNavOutput& o) { return o.out.v; }, "commanded linear speed, m/s")
+      .def_property_readonly("w", [](const PyNavOutput& o) { return o.out.w; }, "commanded yaw rate, rad/s")
+      .def_property_readonly("state", [](const PyNavOutput& o) { return nav_state_name(o.out.state); },
                              "'idle', 'navigating', 'recovering', 'succeeded' or 'failed'")
-      .def_property_readonly("events", [](const NavOutput& o) { return event_names(o.events); },
+      .def_property_readonly("events", [](const PyNavOutput& o) { return event_names(o.out.events); },
                              "names of this cycle's events ('planned', 'replanned', 'path_blocked', ...)")
-      .def_readonly("event_bits", &NavOutput::events)
-      .def_property_readonly("failure", [](const NavOutput& o) { return nav_failure_name(o.failure); },
+      .def_property_readonly("event_bits", [](const PyNavOutput& o) { return o.out.events; }, "NavEvent bit flags")
+      .def_property_readonly("failure", [](const PyNavOutput& o) { return nav_failure_name(o.out.failure); },
                              "why navigation failed ('' unless state is 'failed')")
-      .def_property_readonly("recovery", [](const NavOutput& o) { return recovery_name(o.recovery); },
+      .def_property_readonly("recovery", [](const PyNavOutput& o) { return recovery_name(o.out.recovery); },
                              "the recovery behaviour commanding this cycle ('' when none)")
-      .def_property_readonly("dwa", [](const NavOutput& o) -> py::object {
-        return o.dwa_ran ? py::cast(o.dwa) : py::object(py::none());
+      .def_property_readonly("dwa", [](const PyNavOutput& o) -> py::object {
+        return o.out.dwa_ran ? py::cast(o.out.dwa) : py::object(py::none());
       }, "the DWA's DwaCommand of this cycle, or None when the DWA did not run")
-      .def_property_readonly("message", [](const NavOutput& o) { return std::string(o.message ? o.message : ""); })
-      .def("__repr__", [](const NavOutput& o) {
+      .def_readonly("message", &PyNavOutput::message, "readable explanation of a failure")
+      .def("__repr__", [](const PyNavOutput& p) {
+        const NavOutput& o = p.out;
         std::string ev;
         for (int b = 0; b < kNavEventCount; ++b)
           if (o.events & (1u << b)) ev += std::string(ev.empty() ? "" : ",") + nav_event_name(b);
@@ -367,17 +374,20 @@ void bind_navigator(py::module_& m) {
              in.sensed_count = static_cast<int>(cells.size());
              in.discs = discs.data();
              in.disc_count = static_cast<int>(discs.size());
-             NavOutput out;
+             PyNavOutput res;
+             NavOutput& out = res.out;
              Status st;
              {
                py::gil_scoped_release release;
                st = p.nav->step(in, &out);
              }
+             res.message = out.message ? out.message : "";
+             out.message = "";
              p.holder.rethrow();
              if (st != Status::Success)
                throw py::value_error(std::string("Navigator step failed: ") + status_name(st) +
                                      " (non-finite state or obstacle, or a sensed cell outside the map)");
-             return out;
+             return res;
            },
            py::arg("x"), py::arg("y"), py::arg("theta"), py::arg("v"), py::arg("w"), py::arg("sensed"),
            py::arg("obstacles"))

@@ -236,6 +236,9 @@ class Navigator {
   void rebuild_planning_map();
   bool update_planning_map(const Cell2* cells, int n);
   void reserve_paths(int max_path_points);
+  bool input_ok(const NavInput& in) const;
+  bool plan_initial(const UnicycleState& s, NavOutput* out);
+  void end_recovery(const UnicycleState& s, NavOutput* out);
   // Planning.
   NavFailure classify(Point2 p, bool is_goal, Cell2* cell, bool* snapped);
   bool snap_to_free(Point2 p, double radius_m, Cell2* out) const;
