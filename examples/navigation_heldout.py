@@ -1,13 +1,14 @@
 """Success rate of gridnav.simulate on seeded random 20 m x 20 m maps (1 m cells) with three moving discs, on a
-range of map seeds, with every failure listed and drawn (issue 11's "Done when"; docs/dwa.md).
+range of map indices, with every failure listed and drawn (issue 11's "Done when"; docs/dwa.md).
 
-The maps, start, goal, discs and time limit are those of gridnav.experiments.dwa_density (random_map(seed,
-density), start cell (1, 18), goal cell (18, 1), 3 random discs drawn from the map seed, 300 s); only maps
-where classic A* finds a path count. Seeds 20000..20199 were used to choose the navigator's defaults
-(tuning); 30000..30299 were run once, after that (held out).
+The maps, endpoints, discs and time limit are the density sweep's single definition
+(gridnav.experiments.density_maps: map j = the first draw with a classic-A* path, start cell (1, 19) heading to
+goal cell (19, 1), 3 random discs drawn by simulate from the run seed j, 200 s), as in
+``python -m gridnav.experiments.dwa_density``. Held-out maps: indices 5000..5299 (the report uses 0..99, the
+HHO tuning 1000..); the navigator's defaults were chosen on other maps (docs/dwa.md, "Done when").
 
-    python examples/navigation_heldout.py --seeds 30000:30300 --density 0.3 --figure docs/img/nav_heldout.png
-    python examples/navigation_heldout.py --seeds 30000:30300 --as-before   # the simulator before issue 11
+    python examples/navigation_heldout.py --maps 5000:5300 --density 0.3 --figure docs/img/nav_heldout.png
+    python examples/navigation_heldout.py --maps 5000:5300 --as-before   # the simulator before issue 11
 """
 
 from __future__ import annotations
@@ -21,18 +22,17 @@ from typing import Any, Dict, List, Optional
 import numpy as np
 
 import gridnav
-from gridnav.experiments.dwa_density import GOAL, START, random_map
+from gridnav.experiments.common import TIME_LIMIT_S, cell_centre_m
+from gridnav.experiments.density_maps import GOAL_CELL, RESOLUTION_M, density_map, start_pose
 
 
 def run_one(job: Dict[str, Any]) -> Optional[Dict[str, Any]]:
-    """One map: None when classic A* finds no path, else the run's outcome (and the result when it failed)."""
+    """One map (index `seed`): the run's outcome (and the result when it failed)."""
     seed, density = job["seed"], job["density"]
-    g = random_map(seed, density)
-    if not gridnav.AStar().plan(g, (1, 18), (18, 1)).found:
-        return None
+    g = density_map(density, seed).grid
     nav = gridnav.NavigatorConfig(**job["nav"])
-    r = gridnav.simulate(g, START, GOAL, method=job["method"], obstacles=3, seed=seed, max_time_s=300.0,
-                         record_obstacles=True, nav_config=nav)
+    r = gridnav.simulate(g, start_pose(), cell_centre_m(GOAL_CELL, RESOLUTION_M), method=job["method"], obstacles=3,
+                         seed=seed, max_time_s=TIME_LIMIT_S, record_obstacles=True, nav_config=nav)
     out = {"seed": seed, "success": r.success, "reason": r.reason, "time_s": r.time_s, "length_m": r.length_m,
            "recoveries": r.recoveries, "replans": r.replans}
     if not r.success:
@@ -56,7 +56,7 @@ def draw(rows: List[Dict[str, Any]], density: float, path: str, title: str) -> N
         ax.axis("off")
     for ax, f in zip(axes.ravel(), fails):
         r = f["result"]
-        g = random_map(f["seed"], density)
+        g = density_map(density, f["seed"]).grid
         ax.axis("on")
         ax.imshow(~g.free, cmap="Greys", origin="lower", extent=(0, g.width, 0, g.height), vmin=0, vmax=1.5)
         gp = r.global_path
@@ -69,7 +69,7 @@ def draw(rows: List[Dict[str, Any]], density: float, path: str, title: str) -> N
             ax.plot(ob[:, j, 0], ob[:, j, 1], color="tab:red", lw=0.5, alpha=0.6)
             ax.add_patch(plt.Circle(ob[-1, j, :2], ob[-1, j, 4], color="tab:red", alpha=0.8))
         ax.add_patch(plt.Circle(tr[-1, :2], gridnav.DWAConfig().robot_radius, color="tab:orange"))
-        ax.set_title(f"seed {f['seed']}: {f['reason']} at {f['time_s']:.0f} s", fontsize=8)
+        ax.set_title(f"map {f['seed']}: {f['reason']} at {f['time_s']:.0f} s", fontsize=8)
         ax.set_xticks([])
         ax.set_yticks([])
         ax.set_aspect("equal")
@@ -83,7 +83,7 @@ def draw(rows: List[Dict[str, Any]], density: float, path: str, title: str) -> N
 
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", default="30000:30300", help="map seeds LO:HI (HI excluded)")
+    ap.add_argument("--maps", default="5000:5300", help="map indices LO:HI (HI excluded)")
     ap.add_argument("--density", type=float, default=0.3)
     ap.add_argument("--method", default="optimized-dwa", choices=gridnav.registry.method_names())
     ap.add_argument("--no-recoveries", action="store_true",
@@ -91,16 +91,18 @@ def main(argv=None) -> None:
                          "the path progress stalls for 30 s (the simulator's rule before issue 11)")
     ap.add_argument("--no-bounces", action="store_true", help="no bounce images of the discs (predict_bounces=False)")
     ap.add_argument("--as-before", action="store_true", help="--no-recoveries --no-bounces")
+    ap.add_argument("--nav", default="{}", help="JSON of further NavigatorConfig fields, e.g. '{\"evade_discs\": true}'")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--figure", default=None, help="PNG with every failed run")
     ap.add_argument("--json", action="store_true", help="print the rows as JSON")
     a = ap.parse_args(argv)
-    lo, hi = (int(v) for v in a.seeds.split(":"))
+    lo, hi = (int(v) for v in a.maps.split(":"))
     nav: Dict[str, Any] = {}
     if a.no_recoveries or a.as_before:
         nav.update(max_recoveries=0, oscillation=False, movement_time_allowance_s=0.0)
     if a.no_bounces or a.as_before:
         nav["predict_bounces"] = False
+    nav.update(json.loads(a.nav))
     jobs = [{"seed": s, "density": a.density, "method": a.method, "nav": nav} for s in range(lo, hi)]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(a.jobs) as ex:
@@ -109,12 +111,12 @@ def main(argv=None) -> None:
     reasons: Dict[str, int] = {}
     for r in rows:
         reasons[r["reason"]] = reasons.get(r["reason"], 0) + 1
-    title = (f"{a.method}, density {a.density}, seeds {lo}..{hi - 1}: {ok} / {len(rows)} = "
+    title = (f"{a.method}, density {a.density}, maps {lo}..{hi - 1}: {ok} / {len(rows)} = "
              f"{100.0 * ok / max(1, len(rows)):.1f} % reach the goal")
     print(title, json.dumps(reasons), f"({time.perf_counter() - t0:.0f} s wall)")
     for r in rows:
         if not r["success"]:
-            print(f"  seed {r['seed']}: {r['reason']} at {r['time_s']:.1f} s, {r['recoveries']} recoveries, "
+            print(f"  map {r['seed']}: {r['reason']} at {r['time_s']:.1f} s, {r['recoveries']} recoveries, "
                   f"{r['replans']} replans")
     if a.figure:
         draw(rows, a.density, a.figure, title)
