@@ -350,7 +350,25 @@ def main(argv=None) -> None:
     for name, n, rp, rc, same, mp, mc, ratio in rows:
         body.append(f"| {name} | {n} | {rp} / {rc} | {'yes' if same else 'no'} | {mp * 1e3:.0f} | {mc * 1e3:.0f} | "
                     f"{ratio:.1f}x |")
-    body += ["", "Command: `.venv/bin/python bench/bench_simulate.py --write`."]
+    # Where a run's time goes: the navigator + world per step (a 1 x 1-sample DWA) against the full DWA step.
+    from gridnav.scenes import load_dwa_static
+
+    sc = load_dwa_static()
+    per = {}
+    for label, cfg in (("full", DWAConfig()), ("1x1", DWAConfig(v_samples=1, w_samples=1))):
+        ts = []
+        for _ in range(a.repeat):
+            r = gridnav.simulate(sc.grid, (1.5, 19.5, -0.785), (19.5, 1.5), config=cfg, max_time_s=30.0,
+                                 record_obstacles=False, obstacles=np.asarray(sc.moving_obstacles, float))
+            ts.append(r.compute_time_s / (len(r.trajectory) - 1))
+        per[label] = statistics.median(ts)
+    print(f"per step: navigator + world {per['1x1'] * 1e3:.4f} ms, with the 20 x 20 DWA {per['full'] * 1e3:.4f} ms")
+    body += ["", f"Where the time of a run goes (static scene with its 3 discs, 300 steps, median of {a.repeat}): "
+             f"one Navigator::step with the 400-sample optimised DWA {per['full'] * 1e3:.3f} ms, with a 1 x 1-sample "
+             f"DWA {per['1x1'] * 1e3:.4f} ms: the navigator's own work (sensing update, blocked-path test, progress "
+             f"and oscillation checks, bounce images) and the world model are "
+             f"{100 * per['1x1'] / per['full']:.1f} % of a step; the DWA step is the rest.",
+             "", "Command: `.venv/bin/python bench/bench_simulate.py --write`."]
     if a.write:
         write_section("Simulated run (Navigator in C++ vs the Python loop)", "\n".join(body))
 
