@@ -7,6 +7,7 @@ PYBIND11_MODULE(_core, m) {
   gridnav_py::bind_grid(m);
   gridnav_py::bind_costmap(m);
   gridnav_py::bind_search(m);
+  gridnav_py::bind_jps(m);
   gridnav_py::bind_movingai(m);
   gridnav_py::bind_concave(m);
   gridnav_py::bind_hho(m);

@@ -9,6 +9,7 @@ from ._core import (COST_FREE, COST_INSCRIBED, COST_LETHAL, COST_UNKNOWN, FREE, 
                     PathMetrics, PlanResult, Status)
 from .maps import Scenario, load_map, load_scenarios
 from .planners import AStar, path_metrics, shortcut_path, snap_goal
+from .jps import JPS
 from .improved import DEFAULT_CONCAVE_SHAPES, ConcaveShapes, ImprovedAStar, detect_concave
 from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
@@ -34,6 +35,7 @@ __all__ = [
     "ConcaveShapes",
     "DEFAULT_CONCAVE_SHAPES",
     "ImprovedAStar",
+    "JPS",
     "detect_concave",
     "DWA",
     "DWAConfig",

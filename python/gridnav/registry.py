@@ -60,6 +60,18 @@ def _dijkstra(**kw: Any) -> Any:
     return AStar(**{"neighborhood": 8, "heuristic": "zero", **kw})
 
 
+def _jps(**kw: Any) -> Any:
+    from .jps import JPS
+
+    return JPS(**kw)
+
+
+def _jps_plus(**kw: Any) -> Any:
+    from .jps import JPS
+
+    return JPS(**{"precompute": True, **kw})
+
+
 def _improved(**kw: Any) -> Any:
     from .improved import ImprovedAStar
 
@@ -78,11 +90,21 @@ def _hho(**kw: Any) -> Any:
     return HHO(**{**TUNED_PARAMS, **kw})
 
 
+def _hho_guided(**kw: Any) -> Any:
+    from .hho import GUIDED_PARAMS, HHO
+
+    return HHO(**{**GUIDED_PARAMS, **kw})
+
+
 _PLANNERS: Tuple[PlannerSpec, ...] = (
     PlannerSpec("astar", "A* (8-neighbour)", "classic 8-neighbour A*, octile h, no corner cutting", _astar, True),
     PlannerSpec("astar24", "24-neighbour A*", "A* over the 5 x 5 block, long moves checked against every swept "
                 "cell, Euclidean h", _astar24, True),
     PlannerSpec("dijkstra", "Dijkstra (8-neighbour)", "8-neighbour Dijkstra (A* with h = 0)", _dijkstra, True),
+    PlannerSpec("jps", "JPS (8-neighbour)", "Jump Point Search, online block-based jumps: astar's problem and "
+                "optimum, far fewer expansions", _jps, True),
+    PlannerSpec("jps+", "JPS+ (8-neighbour)", "Jump Point Search with jump distances precomputed per grid "
+                "revision (16 bytes per cell)", _jps_plus, True),
     PlannerSpec("improved-astar", "Improved A*", "the improved-A* paper: 24 neighbours, dynamic weight L(d), "
                 "concave penalty sigma, except in the pockets holding the start and the goal (gridnav's fix)",
                 _improved, False),
@@ -91,6 +113,9 @@ _PLANNERS: Tuple[PlannerSpec, ...] = (
                 _improved_paper, False),
     PlannerSpec("hho", "HHO", "Harris Hawks Optimization over waypoints (tuned encoding, docs/hho.md), seeded",
                 _hho, False),
+    PlannerSpec("hho-guided", "Strengthened HHO", "HHO with additions that are not the paper's: "
+                "offsets along the 8-neighbour grid path, more waypoints after a failed search (docs/hho.md)",
+                _hho_guided, False),
 )
 
 _METHODS: Tuple[MethodSpec, ...] = (

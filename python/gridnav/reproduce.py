@@ -42,6 +42,7 @@ class Table:
     rows: List[Dict[str, Any]]     # ours
     paper_rows: List[Dict[str, Any]] = field(default_factory=list)
     paragraph: str = ""            # which claims hold on our runs
+    source_column: bool = True     # False: a side-by-side table whose column names say each value's source
 
 
 @dataclass
@@ -86,22 +87,25 @@ def fmt(v: Any) -> str:
 
 
 def _markdown_table(t: Table) -> str:
-    cols = ["source"] + t.columns
+    src_col = ["source"] if t.source_column else []
+    cols = src_col + t.columns
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
         for r in rows:
-            lines.append("| " + " | ".join([src] + [fmt(r.get(c)) for c in t.columns]) + " |")
+            lines.append("| " + " | ".join(([src] if src_col else []) + [fmt(r.get(c)) for c in t.columns]) + " |")
     return "\n".join(lines)
 
 
 def _write_csv(t: Table, out: Path) -> Path:
     path = out / f"{t.name}.csv"
+    src_col = ["source"] if t.source_column else []
     with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["source"] + t.columns)
+        w = csv.DictWriter(f, fieldnames=src_col + t.columns)
         w.writeheader()
         for src, rows in (("ours", t.rows), ("paper", t.paper_rows)):
             for r in rows:
-                w.writerow({"source": src, **{c: ("" if r.get(c) is None else r.get(c)) for c in t.columns}})
+                w.writerow({**({"source": src} if src_col else {}),
+                            **{c: ("" if r.get(c) is None else r.get(c)) for c in t.columns}})
     return path
 
 
@@ -115,7 +119,13 @@ def write_report(sections: Sequence[Section], out: Path, header: str) -> Path:
             _write_csv(t, out)
             parts.append(f"### {t.title}\n")
             parts.append(_markdown_table(t) + "\n")
-            parts.append(f"CSV: [`{t.name}.csv`]({t.name}.csv). Rows labelled `paper` are the paper's numbers.\n")
+            if t.source_column:
+                note = "Rows labelled `paper` are the paper's numbers."
+            elif any(c.startswith("paper_") for c in t.columns):
+                note = "Columns named `paper_*` are the paper's numbers, the others ours."
+            else:
+                note = "All values are ours (the paper has no such numbers)."
+            parts.append(f"CSV: [`{t.name}.csv`]({t.name}.csv). {note}\n")
             if t.paragraph:
                 parts.append(t.paragraph.strip() + "\n")
         for fig in s.figures:
@@ -141,24 +151,27 @@ def select(only: Optional[Sequence[str]] = None) -> List[Experiment]:
 
 
 def command_line(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-                 only: Optional[Sequence[str]] = None) -> str:
+                 only: Optional[Sequence[str]] = None, scheduler: Any = None) -> str:
     """The ``gridnav reproduce`` command equivalent to a :func:`run` call: the options that were given, and
     nothing that was left at its default."""
     parts = ["gridnav", "reproduce", "--out", str(out)]
     parts += ["--quick"] if quick else []
     parts += ["--jobs", str(jobs)] if jobs is not None else []
+    parts += ["--scheduler", scheduler] if isinstance(scheduler, str) else []
     parts += ["--only", *only] if only else []
     return shlex.join(parts)
 
 
 def _header(command: str, workers: int, jobs_given: bool, quick: bool, n_items: int, wall_s: float,
-            names: Sequence[str]) -> str:
+            names: Sequence[str], scheduler: Any = None) -> str:
     from . import __version__
 
     how = "--jobs" if jobs_given else "default: all cores"
     pool = "in this process" if workers == 1 else "in a local process pool"
+    where = (f"{workers} worker process{'es' if workers != 1 else ''} ({how}), {pool}" if scheduler is None
+             else f"on Dask, {scheduler if isinstance(scheduler, str) else 'a distributed.Client'}")
     return (f"# gridnav reproduction report\n\n"
-            f"Written by `{command}` ({workers} worker process{'es' if workers != 1 else ''} ({how}), {pool}; "
+            f"Written by `{command}` ({where}; "
             f"gridnav {__version__}, Python {platform.python_version()}, {platform.machine()}, "
             f"{os.cpu_count()} cores; {'quick' if quick else 'full'} run, {n_items} work items, "
             f"{wall_s:.1f} s wall).\n\n"
@@ -168,11 +181,12 @@ def _header(command: str, workers: int, jobs_given: bool, quick: bool, n_items: 
 
 
 def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
-        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None) -> Path:
+        only: Optional[Sequence[str]] = None, progress: Optional[bool] = None, scheduler: Any = None) -> Path:
     """Runs the registered experiments (or those named in ``only``) and writes ``out/REPORT.md``.
 
-    ``jobs``: worker processes (None: all cores; 1: in this process). Everything is validated before the output
-    folder is created."""
+    ``jobs``: worker processes (None: all cores; 1: in this process). ``scheduler``: run the work items on Dask
+    instead ('local:N', a scheduler address or file, or a distributed.Client; gridnav.runner.run_items).
+    Everything is validated before the output folder is created."""
     jobs = None if jobs is None else check_int(jobs, "jobs", minimum=1)
     exps = select(only)
     workers = (os.cpu_count() or 1) if jobs is None else jobs
@@ -181,13 +195,13 @@ def run(out: os.PathLike | str, quick: bool = False, jobs: Optional[int] = None,
     t0 = time.perf_counter()
     items = [(e, e.make_items(quick)) for e in exps]
     work = [(e.run_item, it) for e, its in items for it in its]
-    results = run_items(work, workers, progress, label="reproduce")
+    results = run_items(work, workers, progress, label="reproduce", scheduler=scheduler)
     sections, k = [], 0
     for e, its in items:
         sections.append(e.reduce(its, results[k:k + len(its)], out_dir, quick))
         k += len(its)
-    header = _header(command_line(out, quick, jobs, only), workers, jobs is not None, quick, len(work),
-                     time.perf_counter() - t0, [e.name for e in exps])
+    header = _header(command_line(out, quick, jobs, only, scheduler), workers, jobs is not None, quick, len(work),
+                     time.perf_counter() - t0, [e.name for e in exps], scheduler)
     return write_report(sections, out_dir, header)
 
 
