@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "gridnav/concave.hpp"
 #include "gridnav/hho.hpp"
+#include "gridnav/jps.hpp"
 #include "gridnav/navigator.hpp"
 #include "gridnav/planner.hpp"
 #include "gridnav/search.hpp"
@@ -90,7 +91,7 @@ struct PlannerHolder {
   }
   // The C++ planner types run without the GIL; add a type here and in is_native (one line each).
   static bool is_native(const py::object& o) {
-    return is<AStarPlanner>(o) || is<ImprovedAStarPlanner>(o) || is<HhoPlanner>(o);
+    return is<AStarPlanner>(o) || is<ImprovedAStarPlanner>(o) || is<HhoPlanner>(o) || is<JpsPlanner>(o);
   }
   template <class P>
   bool try_ref(const py::object& o) {
@@ -98,12 +99,13 @@ struct PlannerHolder {
     planner.reset(new PlannerRef<P>(name.c_str(), o.cast<P&>()));
     return true;
   }
-  // Add a planner type here (one line) to run it without the GIL, e.g. try_ref<JpsPlanner>(o).
+  // Add a planner type here and in is_native (one line each) to run it without the GIL.
   void set(const py::object& o, std::string n) {
     name = std::move(n);
     keep = o;
     py = nullptr;
-    if (try_ref<AStarPlanner>(o) || try_ref<ImprovedAStarPlanner>(o) || try_ref<HhoPlanner>(o)) return;
+    if (try_ref<AStarPlanner>(o) || try_ref<ImprovedAStarPlanner>(o) || try_ref<HhoPlanner>(o) || try_ref<JpsPlanner>(o))
+      return;
     auto* p = new PyGlobalPlanner(o, name);
     planner.reset(p);
     py = p;

@@ -6,8 +6,8 @@
 /// this works in the core's -fno-exceptions -fno-rtti build (embedded targets included).
 ///
 /// Adding a planner is one line: any class with `void plan(const Grid&, Cell2, Cell2, PlanResult&)` is
-/// adapted by PlannerAdapter<P> (owning the planner) or PlannerRef<P> (pointing to one you own), e.g.
-///   using JpsGlobalPlanner = PlannerAdapter<JpsPlanner>;
+/// adapted by PlannerAdapter<P> (owning the planner) or PlannerRef<P> (pointing to one you own), as
+/// JpsGlobalPlanner below.
 
 #include <cstddef>
 #include <utility>
@@ -15,6 +15,7 @@
 #include "gridnav/concave.hpp"
 #include "gridnav/grid.hpp"
 #include "gridnav/hho.hpp"
+#include "gridnav/jps.hpp"
 #include "gridnav/search.hpp"
 #include "gridnav/status.hpp"
 
@@ -91,5 +92,7 @@ using AStarGlobalPlanner = PlannerAdapter<AStarPlanner>;
 using ImprovedAStarGlobalPlanner = PlannerAdapter<ImprovedAStarPlanner>;
 /// The HHO baseline (waypoints in continuous cell coordinates), registry name "hho".
 using HhoGlobalPlanner = PlannerAdapter<HhoPlanner>;
+/// Jump Point Search (online or JPS+), registry names "jps", "jps+".
+using JpsGlobalPlanner = PlannerAdapter<JpsPlanner>;
 
 }  // namespace gridnav

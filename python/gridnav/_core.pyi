@@ -2,10 +2,11 @@
 gridnav compiled core (private: use the gridnav package)
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AStarPlanner', 'COST_FREE', 'COST_INSCRIBED', 'COST_LETHAL', 'COST_UNKNOWN', 'ConcaveLibrary', 'ConcaveShape', 'Costmap', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoGuide', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'InflationParams', 'JpsParams', 'JpsPlanner', 'OCCUPIED', 'PathMetrics', 'PlanResult', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'inflation_cost', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'nearest_free_point', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'snap_goal', 'swept_cells']
+__all__: list[str] = ['AStarPlanner', 'COST_FREE', 'COST_INSCRIBED', 'COST_LETHAL', 'COST_UNKNOWN', 'ConcaveLibrary', 'ConcaveShape', 'Costmap', 'DistanceField', 'DwaCommand', 'DwaConfig', 'DwaLimits', 'DwaPlanner', 'DwaWeights', 'DxZeroRule', 'FREE', 'GoalCheckerParams', 'Grid', 'HAS_OCTOMAP', 'HeuristicKind', 'HhoEncoding', 'HhoGuide', 'HhoInit', 'HhoParams', 'HhoPlanner', 'ImprovedAStarPlanner', 'ImprovedParams', 'InflationParams', 'JpsParams', 'JpsPlanner', 'NavOutput', 'NavigatorConfig', 'NavigatorCore', 'OCCUPIED', 'OscillationParams', 'PathMetrics', 'PlanResult', 'ProgressCheckerParams', 'RECOVERY_NAMES', 'RecoveryParams', 'SearchParams', 'Status', 'UNKNOWN', 'Validation', 'WeightMode', 'Xoshiro256', 'clearance_exact', 'default_concave_library_text', 'detect_concave', 'distance_to_polyline', 'dynamic_window', 'escaping_energy', 'inflation_cost', 'is_native_planner', 'jump_strength', 'levy_sigma', 'levy_step', 'load_octomap', 'move_discs', 'nearest_free_point', 'octomap_convert', 'octomap_info', 'octomap_leaves', 'parse_concave_library', 'parse_movingai_map', 'parse_ros_map_yaml', 'path_metrics', 'rollout', 'ros_image_to_grid', 'segment_blocked_cells', 'segment_blocked_length', 'segment_clear', 'select_subgoal', 'shortcut_path', 'simulate_navigation', 'snap_goal', 'swept_cells']
 class Status:
     """
     Outcome of a planning query (as OMPL's PlannerStatus).
@@ -1381,6 +1382,284 @@ class DwaPlanner:
     @property
     def optimized(self) -> bool:
         ...
+class ProgressCheckerParams:
+    """
+    nav2 SimpleProgressChecker + progress along the path.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def movement_time_allowance_s(self) -> float:
+        ...
+    @movement_time_allowance_s.setter
+    def movement_time_allowance_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def path_progress_m(self) -> float:
+        ...
+    @path_progress_m.setter
+    def path_progress_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def path_progress_time_s(self) -> float:
+        ...
+    @path_progress_time_s.setter
+    def path_progress_time_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def required_movement_radius_m(self) -> float:
+        ...
+    @required_movement_radius_m.setter
+    def required_movement_radius_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class OscillationParams:
+    """
+    Oscillation detector.
+    """
+    enabled: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def max_flips(self) -> int:
+        ...
+    @max_flips.setter
+    def max_flips(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_yaw_rate(self) -> float:
+        ...
+    @min_yaw_rate.setter
+    def min_yaw_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reset_distance_m(self) -> float:
+        ...
+    @reset_distance_m.setter
+    def reset_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class RecoveryParams:
+    """
+    Recovery behaviours (nav2_behaviors).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def backup_distance_m(self) -> float:
+        ...
+    @backup_distance_m.setter
+    def backup_distance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def backup_speed_mps(self) -> float:
+        ...
+    @backup_speed_mps.setter
+    def backup_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_recoveries(self) -> int:
+        ...
+    @max_recoveries.setter
+    def max_recoveries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_rotational_vel(self) -> float:
+        ...
+    @min_rotational_vel.setter
+    def min_rotational_vel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sequence(self) -> list:
+        """
+        round-robin order, names 'spin', 'wait', 'back_up'
+        """
+    @sequence.setter
+    def sequence(self, arg1: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
+    def simulate_ahead_s(self) -> float:
+        ...
+    @simulate_ahead_s.setter
+    def simulate_ahead_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def spin_angle_rad(self) -> float:
+        ...
+    @spin_angle_rad.setter
+    def spin_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wait_s(self) -> float:
+        ...
+    @wait_s.setter
+    def wait_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GoalCheckerParams:
+    """
+    Goal checker (nav2 SimpleGoalChecker).
+    """
+    stateful: bool
+    def __init__(self) -> None:
+        ...
+    @property
+    def yaw_tolerance_rad(self) -> float:
+        ...
+    @yaw_tolerance_rad.setter
+    def yaw_tolerance_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class NavigatorConfig:
+    """
+    Every parameter of the C++ Navigator (see gridnav.NavigatorConfig).
+    """
+    dwa: DwaConfig
+    goal: GoalCheckerParams
+    optimized: bool
+    oscillation: OscillationParams
+    predict_bounces: bool
+    progress: ProgressCheckerParams
+    recovery: RecoveryParams
+    repair_long_moves: bool
+    def __init__(self) -> None:
+        ...
+    def inflated_radius(self) -> float:
+        ...
+    def validate(self) -> Validation:
+        ...
+    @property
+    def disc_margin_m(self) -> float:
+        ...
+    @disc_margin_m.setter
+    def disc_margin_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_m(self) -> float:
+        ...
+    @inflation_m.setter
+    def inflation_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def replan_period_s(self) -> float:
+        ...
+    @replan_period_s.setter
+    def replan_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tolerance_m(self) -> float:
+        ...
+    @tolerance_m.setter
+    def tolerance_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class NavOutput:
+    """
+    What one Navigator control cycle produced.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dwa(self) -> typing.Any:
+        """
+        the DWA's DwaCommand of this cycle, or None when the DWA did not run
+        """
+    @property
+    def event_bits(self) -> int:
+        """
+        NavEvent bit flags
+        """
+    @property
+    def events(self) -> list:
+        """
+        names of this cycle's events ('planned', 'replanned', 'path_blocked', ...)
+        """
+    @property
+    def failure(self) -> str:
+        """
+        why navigation failed ('' unless state is 'failed')
+        """
+    @property
+    def message(self) -> str:
+        """
+        readable explanation of a failure
+        """
+    @property
+    def recovery(self) -> str:
+        """
+        the recovery behaviour commanding this cycle ('' when none)
+        """
+    @property
+    def state(self) -> str:
+        """
+        'idle', 'navigating', 'recovering', 'succeeded' or 'failed'
+        """
+    @property
+    def v(self) -> float:
+        """
+        commanded linear speed, m/s
+        """
+    @property
+    def w(self) -> float:
+        """
+        commanded yaw rate, rad/s
+        """
+class NavigatorCore:
+    """
+    The C++ Navigator (see gridnav.Navigator).
+    """
+    def __init__(self, config: NavigatorConfig, planner: typing.Any, planner_name: str) -> None:
+        ...
+    def cancel(self) -> None:
+        ...
+    def reserve(self, max_path_points: typing.SupportsInt | typing.SupportsIndex, max_discs: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def set_goal(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, yaw: typing.Any = None) -> None:
+        ...
+    def set_map(self, arg0: Grid) -> None:
+        ...
+    def step(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, theta: typing.SupportsFloat | typing.SupportsIndex, v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, sensed: typing.Any, obstacles: typing.Any) -> NavOutput:
+        ...
+    @property
+    def config(self) -> NavigatorConfig:
+        ...
+    @property
+    def failure(self) -> str:
+        ...
+    @property
+    def goal(self) -> tuple:
+        ...
+    @property
+    def initial_expansions(self) -> int:
+        ...
+    @property
+    def known_map(self) -> Grid:
+        ...
+    @property
+    def last_plan(self) -> PlanResult:
+        ...
+    @property
+    def message(self) -> str:
+        ...
+    @property
+    def path(self) -> numpy.typing.NDArray[numpy.float64]:
+        ...
+    @property
+    def path_version(self) -> int:
+        ...
+    @property
+    def planner_name(self) -> str:
+        ...
+    @property
+    def planning_map(self) -> Grid:
+        ...
+    @property
+    def recoveries(self) -> int:
+        ...
+    @property
+    def replans(self) -> int:
+        ...
+    @property
+    def state(self) -> str:
+        ...
+    @property
+    def time_s(self) -> float:
+        ...
 def _grid_from_cells(cells: typing.Annotated[numpy.typing.ArrayLike, numpy.uint8], resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, ox: typing.SupportsFloat | typing.SupportsIndex = 0.0, oy: typing.SupportsFloat | typing.SupportsIndex = 0.0, yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Grid:
     """
     Grid from a uint8 state array [y, x] (0 free, 1 occupied, 2 unknown).
@@ -1405,6 +1684,10 @@ def inflation_cost(distance_cells: typing.SupportsFloat | typing.SupportsIndex, 
     """
     nav2 InflationLayer::computeCost for a centre distance in cells
     """
+def is_native_planner(planner: typing.Any) -> bool:
+    """
+    True when the Navigator runs this C++ planner object directly (without calling back into Python)
+    """
 def jump_strength(r5: typing.SupportsFloat | typing.SupportsIndex, jump_scale: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> float:
     ...
 def levy_sigma(beta: typing.SupportsFloat | typing.SupportsIndex = 1.5) -> float:
@@ -1414,6 +1697,10 @@ def levy_step(u: typing.SupportsFloat | typing.SupportsIndex, v: typing.Supports
 def load_octomap(path: str, z_min: typing.SupportsFloat | typing.SupportsIndex, z_max: typing.SupportsFloat | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex = 0.0, unknown: str = 'occupied') -> tuple:
     """
     Reads a .bt/.ot and projects [z_min, z_max]; returns (grid or None, error message).
+    """
+def move_discs(discs: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], grid: Grid, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    """
+    Advances (M, 5) discs in place by dt, bouncing off blocked cells and the map border (World::move_discs).
     """
 def nearest_free_point(grid: Grid, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False) -> tuple[float, float]:
     """
@@ -1469,6 +1756,10 @@ def shortcut_path(grid: Grid, path: typing.Annotated[numpy.typing.ArrayLike, num
     """
     line-of-sight shortcutting of an (N, 2) cell path, clearance in cells (include/gridnav/path_smoothing.hpp)
     """
+def simulate_navigation(grid: Grid, hidden: typing.Any, obstacles: typing.Any, sx: typing.SupportsFloat | typing.SupportsIndex, sy: typing.SupportsFloat | typing.SupportsIndex, stheta: typing.SupportsFloat | typing.SupportsIndex, gx: typing.SupportsFloat | typing.SupportsIndex, gy: typing.SupportsFloat | typing.SupportsIndex, goal_yaw: typing.Any, config: NavigatorConfig, planner: typing.Any, planner_name: str, sensor_range_m: typing.SupportsFloat | typing.SupportsIndex, max_time_s: typing.SupportsFloat | typing.SupportsIndex, record_discs: bool, callback: typing.Any) -> dict:
+    """
+    One whole simulated navigation in C++ (include/gridnav/world.hpp); returns a dict of the record.
+    """
 def snap_goal(grid: Grid, sx: typing.SupportsInt | typing.SupportsIndex, sy: typing.SupportsInt | typing.SupportsIndex, gx: typing.SupportsInt | typing.SupportsIndex, gy: typing.SupportsInt | typing.SupportsIndex, tolerance_cells: typing.SupportsFloat | typing.SupportsIndex, unknown_is_free: bool = False, corner_cutting: bool = False) -> typing.Any:
     """
     (status, (x, y)): the nearest free cell within tolerance_cells of the goal reachable from the start
@@ -1482,4 +1773,5 @@ COST_UNKNOWN: int = 255
 FREE: int = 0
 HAS_OCTOMAP: bool = True
 OCCUPIED: int = 1
+RECOVERY_NAMES: tuple = ('', 'spin', 'wait', 'back_up')
 UNKNOWN: int = 2

@@ -83,7 +83,8 @@ TEST(Navigator, PlannerAdaptersShareOneInterface) {
   HhoGlobalPlanner hho("hho", hp);
   AStarPlanner mine;
   PlannerRef<AStarPlanner> ref("astar", mine);
-  GlobalPlanner* planners[] = {&astar, &improved, &hho, &ref};
+  JpsGlobalPlanner jps("jps");
+  GlobalPlanner* planners[] = {&astar, &improved, &hho, &ref, &jps};
   for (GlobalPlanner* p : planners) {
     PlanResult r;
     EXPECT_EQ(p->plan(g, Cell2{2, 2}, Cell2{15, 5}, r), r.status) << p->name();

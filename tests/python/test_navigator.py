@@ -169,6 +169,9 @@ def test_python_global_planner_is_called_back_and_its_errors_propagate():
     # A gridnav planner object runs in C++ (no call back into Python).
     assert gridnav.navigator.core_planner(gridnav.AStar()) is not None
     assert _core.is_native_planner(gridnav.navigator.core_planner(gridnav.ImprovedAStar()))
+    assert _core.is_native_planner(gridnav.navigator.core_planner(gridnav.registry.make_planner("jps")))
+    r = gridnav.simulate(_map(), (1.5, 18.5, 0.0), (18.5, 1.5), global_planner=gridnav.registry.make_planner("jps"))
+    assert r.success and len(r.global_path) > 2
     assert not _core.is_native_planner(gridnav.navigator.core_planner(P()))
 
 
