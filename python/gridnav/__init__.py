@@ -15,7 +15,9 @@ from .hho import HHO
 from .ros_map import RosMap, load_image_map, load_ros_map, read_ros_map, save_map
 from .octomap import load_octomap
 from .dwa import DWA, DWAConfig
+from .navigator import Navigator, NavigatorConfig
 from .simulate import SimulationResult, simulate
+from . import robots
 from . import registry
 
 __version__ = "0.1.0"
@@ -38,6 +40,8 @@ __all__ = [
     "DWA",
     "DWAConfig",
     "Grid",
+    "Navigator",
+    "NavigatorConfig",
     "HHO",
     "PathMetrics",
     "PlanResult",
@@ -57,4 +61,5 @@ __all__ = [
     "snap_goal",
     "simulate",
     "registry",
+    "robots",
 ]
