@@ -81,7 +81,9 @@ def test_navigator_step_by_step_events_and_state():
     nav.set_goal((18.5, 1.5))
     out = nav.step((1.5, 18.5, 0.0, 0.0, 0.0))
     assert "planned" in out.events and out.state == "navigating"
-    assert out.dwa is not None and out.dwa.candidates == 400
+    # the sampler's grid (v_samples x w_samples) plus 0 and the current command when they are off it
+    cfg = gridnav.DWAConfig()
+    assert out.dwa is not None and cfg.v_samples * cfg.w_samples <= out.dwa.candidates <= (cfg.v_samples + 2) * (cfg.w_samples + 2)
     p = nav.path
     assert p.shape[1] == 2 and tuple(p[0]) == (1.5, 18.5) and tuple(p[-1]) == (18.5, 1.5)
     assert nav.path_version == 1
