@@ -1,9 +1,10 @@
 """Dask back end of gridnav.runner: speed-up of 2 workers over 1 and the engine's overhead per work item.
 
-    .venv/bin/python bench/bench_dask.py [--maps 112] [--repeats 3] [--no-write]
+    .venv/bin/python bench/bench_dask.py [--maps 1000] [--repeats 5] [--no-write]
 
 The work is `gridnav sweep improved-astar --beta 0.25,0.5,1.0 --sigma 5,10,20 --density 10,20 --maps N`
-(9 x 2 x N items; N = 112 gives 2,016). It runs once in this process (the reference rows and the items'
+(9 x 2 x N items; N = 1000 gives 18,000: an item takes about 0.6 ms, so a 2,016-item sweep lasts about
+1 s and mostly measures the cluster's fixed costs, a tail of one round trip and idle ticks). It runs once in this process (the reference rows and the items'
 own run time), then on a distributed.LocalCluster of 1 and of 2 single-threaded worker processes (cluster
 start-up and a warm-up run excluded, median of the repeats). Every Dask run must return the reference rows
 (all columns but the `_ms` timings), or the script fails.
@@ -44,8 +45,8 @@ def strip(rows):
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--maps", type=int, default=112, help="maps per density (items = 18 x maps)")
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--maps", type=int, default=1000, help="maps per density (items = 18 x maps)")
+    ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--no-write", action="store_true", help="print only, do not write bench/RESULTS.md")
     args = ap.parse_args()
     items = sweep.make_items("improved_astar", PARAMS, list(range(args.maps)), DENSITIES)
