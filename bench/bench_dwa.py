@@ -1,7 +1,7 @@
 """DWA step benchmark (issues 4 and 11), two scenes:
 
-1. "random": one step() with the default samples (19 x 21 = 399 evenly spaced, plus the current yaw rate when it
-   is off the grid: 418 per step here), 3 s horizon at dt = 0.1 (30 rollout steps), 20 m x 20 m map at 0.05 m
+1. "random": one step() with 19 x 21 = 399 evenly spaced samples (issue 11's 400-sample scene; plus the current
+   yaw rate when it is off the grid: 418 per step here; one more row with the default 5 x 21), 3 s horizon at dt = 0.1 (30 rollout steps), 20 m x 20 m map at 0.05 m
    (400 x 400 cells), 10 moving obstacles, a 321-point global path. gridnav.DWA.step (C++ via the Python
    binding, optimised and plain) is compared with a faithful minimal re-implementation of PythonRobotics' DWA
    per-candidate loop (dynamic_window_approach.py: calc_control_and_trajectory -> predict_trajectory /
@@ -118,7 +118,8 @@ def make_tb3_scene(n_states: int = 300, seed: int = 2):
 
     grid = gridnav.load_map(map_path("ros/turtlebot3_world/map.yaml"))
     radius = 0.105
-    cfg = gridnav.DWAConfig(max_speed=0.22, max_yaw_rate=2.84, robot_radius=radius)
+    cfg = gridnav.DWAConfig(max_speed=0.22, max_yaw_rate=2.84, robot_radius=radius, v_samples=SAMPLES[0],
+                            w_samples=SAMPLES[1])
     start, goal = (-1.6, -0.55), (1.6, 0.55)
     r = gridnav.AStar().plan(grid.inflate(radius + 0.05), grid.world_to_cell(*start), grid.world_to_cell(*goal))
     assert r.found
@@ -136,12 +137,22 @@ def make_tb3_scene(n_states: int = 300, seed: int = 2):
     return grid, cfg, path, goal, states
 
 
+#: The issue's benchmark samples (v x w): 400 per step as before issue 11 (the default is 5 x 21 since).
+SAMPLES = (19, 21)
+
+
 def time_methods(cfg, states, goal, grid, path, discs, repeat: int):
-    """{optimized: (median ms of DWA.step, mean candidates per step)}: every state is stepped `repeat` times
-    per method, the methods alternating per repetition (a burst of other jobs on the shared machine then hits
-    both), and the median is taken over all the steps of a method. One warm-up step first builds the map's
-    caches (distance field, exact-clearance index)."""
-    planners = {opt: gridnav.DWA(cfg, optimized=opt) for opt in (True, False)}
+    """{name: (median ms of DWA.step, mean candidates per step)} for the optimised and the plain DWA with `cfg`
+    and the optimised DWA with the default sample counts: every state is stepped `repeat` times per method,
+    the methods alternating per repetition (a burst of other jobs on the shared machine then hits all), and
+    the median is taken over all the steps of a method. One warm-up step first builds the map's caches
+    (distance field, exact-clearance index)."""
+    dflt = gridnav.DWAConfig()
+    fewer = dataclasses.replace(cfg, v_samples=dflt.v_samples, w_samples=dflt.w_samples)
+    planners = {"gridnav optimised DWA": gridnav.DWA(cfg, optimized=True),
+                "gridnav plain DWA": gridnav.DWA(cfg, optimized=False),
+                f"gridnav optimised DWA, default {dflt.v_samples} x {dflt.w_samples} samples":
+                    gridnav.DWA(fewer, optimized=True)}
     times = {opt: [] for opt in planners}
     cands = {opt: 0 for opt in planners}
     for dwa in planners.values():
@@ -165,16 +176,14 @@ def main() -> None:
     a = ap.parse_args()
     load = os.getloadavg()[0]
     grid, occ, discs, path = make_scene()
-    cfg = gridnav.DWAConfig()
+    cfg = gridnav.DWAConfig(v_samples=SAMPLES[0], w_samples=SAMPLES[1])
     assert round(cfg.predict_time / cfg.dt) == 30
     goal = (18.0, 10.0)
     rng = np.random.default_rng(1)
     states = [(2.0 + rng.uniform(0, 0.5), 10.0 + rng.uniform(-0.3, 0.3), rng.uniform(-0.5, 0.5),
                rng.uniform(0.05, 0.25), rng.uniform(-0.5, 0.5)) for _ in range(a.steps)]
     rows = []
-    timed = time_methods(cfg, states, goal, grid, path, discs, a.repeat)
-    for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
-        ms, cands = timed[opt]
+    for name, (ms, cands) in time_methods(cfg, states, goal, grid, path, discs, a.repeat).items():
         rows.append((name, ms, len(states) * a.repeat, cands))
     ob = np.vstack([boundary_points(grid, occ), discs[:, :2]])
     ts = []
@@ -194,9 +203,7 @@ def main() -> None:
     print(table)
     tgrid, tcfg, tpath, tgoal, tstates = make_tb3_scene(a.steps)
     trows = []
-    timed = time_methods(tcfg, tstates, tgoal, tgrid, tpath, None, a.repeat)
-    for name, opt in (("gridnav optimised DWA", True), ("gridnav plain DWA", False)):
-        ms, cands = timed[opt]
+    for name, (ms, cands) in time_methods(tcfg, tstates, tgoal, tgrid, tpath, None, a.repeat).items():
         trows.append((name, ms, len(tstates) * a.repeat, cands))
     tlines = ["| implementation | median ms / step | steps timed | candidates / step |", "|---|---|---|---|"]
     for name, ms, n, cands in trows:
@@ -208,8 +215,8 @@ def main() -> None:
         section = (
             "## DWA step\n\n"
             "One `DWA.step()` (Python call into C++, includes argument checks and conversion), 3 s horizon at dt = 0.1 "
-            "(30 steps), default samples (19 x 21 evenly spaced, plus 0 and the current command when they are off the "
-            "grid). The map's distance field and exact-clearance index are built once per map (not timed). Machine: "
+            "(30 steps), 19 x 21 samples (issue 11's 400-sample scene; 0 and the current command are added when they "
+            "are off the grid) and, in the last row, the default 5 x 21 (docs/dwa.md, \"Velocity sampler\"). The map's distance field and exact-clearance index are built once per map (not timed). Machine: "
             f"{platform.machine()}, {os.cpu_count()} cores shared with other jobs, Python {platform.python_version()}; "
             f"load average {load:.1f} at the start, {load_end:.1f} at the end (numbers are noisy; instruction "
             f"counts in docs/dwa.md). Every state is stepped {a.repeat} times per method, the two methods alternating; "

@@ -69,8 +69,10 @@ struct DwaWeights {
 struct DwaConfig {
   DwaLimits limits;             ///< speeds and accelerations
   /// Evenly spaced linear speed samples across the window (window_samples adds 0 and the current v). Odd, so that
-  /// the centre of an unclamped window, the current v, is one of them: 19 x 21 = 399 candidates in steady state.
-  int v_samples = 19;
+  /// the centre of an unclamped window, the current v, is one of them: 5 x 21 = 105 candidates in steady state.
+  /// With the default a_v dt = 0.02 m/s the window is 0.04 m/s wide and 5 samples are 1 cm/s apart
+  /// (PythonRobotics' v_resolution); 19 (2.2 mm/s apart) gave the same runs at 3.3x the cost (docs/dwa.md).
+  int v_samples = 5;
   /// Evenly spaced yaw rate samples across the window (window_samples adds 0 and the current w). Odd, so that
   /// w = 0 is one of them on a symmetric window (the default limits' window is always [-1, 1] rad/s).
   int w_samples = 21;

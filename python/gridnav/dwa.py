@@ -28,11 +28,13 @@ class DWAConfig:
         max_yaw_rate: maximum |yaw rate| [rad/s] (paper: not given; 1.0).
         max_accel: linear acceleration limit a_v [m/s^2] (paper: 0.2).
         max_yaw_accel: yaw acceleration limit a_w [rad/s^2] (paper: "20 rad/s", read as 20 rad/s^2; see docs/dwa.md).
-        v_samples: evenly spaced linear speed samples across the dynamic window (19); the sampler also adds
-            v = 0 and the current v when they are inside the window (docs/dwa.md, "Velocity sampler").
+        v_samples: evenly spaced linear speed samples across the dynamic window (5); the sampler also adds
+            v = 0 and the current v when they are inside the window (docs/dwa.md, "Velocity sampler"). With
+            the default a_v dt = 0.02 m/s the window is 0.04 m/s wide: 5 samples are 1 cm/s apart
+            (PythonRobotics' v_resolution); 19 samples (2.2 mm/s apart) gave the same runs at 3.3x the cost.
         w_samples: evenly spaced yaw rate samples across the window (21); w = 0 and the current w are added
             when inside the window. Both counts are odd so that the current v (the centre of an unclamped
-            window) and w = 0 (on the default limits' symmetric window) are grid values: 399 candidates.
+            window) and w = 0 (on the default limits' symmetric window) are grid values: 105 candidates.
         dt: control period and rollout step [s] (paper: 0.1).
         predict_time: rollout horizon [s] (3.0).
         robot_radius: disc robot radius [m] (0.2).
@@ -57,7 +59,7 @@ class DWAConfig:
     max_yaw_rate: float = 1.0
     max_accel: float = 0.2
     max_yaw_accel: float = 20.0
-    v_samples: int = 19
+    v_samples: int = 5
     w_samples: int = 21
     dt: float = 0.1
     predict_time: float = 3.0

@@ -334,7 +334,7 @@ TEST(DwaSampler, HoldsZeroAndTheCurrentCommandWheneverInsideTheWindow) {
 
 TEST(DwaSampler, DefaultCountsNeedNoExtraSampleInSteadyState) {
   // The default limits' yaw window is always [-1, 1] rad/s (a_w dt = 2 rad/s): 21 samples hold w = 0 and
-  // every earlier choice; 19 linear samples hold the centre of an unclamped window, the current v.
+  // every earlier choice; 5 linear samples hold the centre of an unclamped window, the current v.
   DwaConfig c;
   EXPECT_EQ(c.v_samples % 2, 1);
   EXPECT_EQ(c.w_samples % 2, 1);
@@ -345,8 +345,9 @@ TEST(DwaSampler, DefaultCountsNeedNoExtraSampleInSteadyState) {
   for (int i = 0; i < nw; ++i) {  // any earlier choice w is again a grid value
     EXPECT_EQ(window_samples(win.w_min, win.w_max, c.w_samples, ws[i], vs), 21) << ws[i];
   }
-  EXPECT_EQ(window_samples(win.v_min, win.v_max, c.v_samples, 0.15, vs), 19);
-  EXPECT_TRUE(contains(vs, 19, 0.15));
+  EXPECT_EQ(window_samples(win.v_min, win.v_max, c.v_samples, 0.15, vs), 5);
+  EXPECT_TRUE(contains(vs, 5, 0.15));
+  EXPECT_NEAR(vs[1] - vs[0], 0.01, 1e-12);  // 1 cm/s apart on the default window (0.13 .. 0.17 m/s)
   // the old 20 samples over [-1, 1] held no w = 0 (the chattering of issue 11): now it is added
   EXPECT_EQ(window_samples(-1.0, 1.0, 20, -1.0, ws), 21);
   EXPECT_TRUE(contains(ws, 21, 0.0));

@@ -41,8 +41,8 @@ def test_step_command_fields_and_bad_input():
     dwa = gridnav.DWA()
     c = dwa.step((2, 2, 0, 0, 0), (15, 15), g)
     assert c.feasible and not c.goal_reached
-    # 19 x 21 default samples; the current command (0, 0) and w = 0 are grid values here: nothing is added
-    assert c.candidates == 399 and c.scored == 399 and c.rejections == {}
+    # 5 x 21 default samples; the current command (0, 0) and w = 0 are grid values here: nothing is added
+    assert c.candidates == 105 and c.scored == 105 and c.rejections == {}
     assert 0.0 <= c.v <= 0.02 + 1e-12 and abs(c.w) <= 2.0 + 1e-12
     with pytest.raises(ValueError, match="state"):
         dwa.step((2, 2, 0, 0), (15, 15), g)
@@ -111,7 +111,7 @@ def test_property_chosen_command_is_admissible(seed, theta, v, w):
     assert lim.min_speed <= c.v <= lim.max_speed and abs(c.w) <= lim.max_yaw_rate
     assert abs(c.v - v) <= lim.max_accel * lim.dt + 1e-9 or c.v in (lim.min_speed, lim.max_speed)
     t = dwa.candidate_table()
-    assert t.shape == (c.candidates, 7) and 399 <= c.candidates <= 21 * 23
+    assert t.shape == (c.candidates, 7) and 5 * 21 <= c.candidates <= 7 * 23
     assert int(t[:, 2].sum()) == c.scored
     if c.feasible and not c.goal_reached:
         best = dwa.best_trajectory()
@@ -142,12 +142,13 @@ def test_sign_changes_counter():
     assert _sign_changes(np.zeros(4)) == 0
 
 
-@pytest.mark.parametrize("method, most", [("optimized-dwa", 10), ("dwa", 12)])
+@pytest.mark.parametrize("method, most", [("optimized-dwa", 10), ("dwa", 13)])
 def test_static_scene_does_not_chatter(method, most):
     # The paper's static scene through the public simulate() with default settings: with 20 x 20 samples and
     # no w = 0 sample the yaw rate alternated between about +-0.053 rad/s (178 / 185 sign changes). Issue 11's
     # target is <= 10. The optimised DWA makes 9; the plain DWA (the textbook baseline, without the reversal
-    # cost) 11: 6 at the route's bends and 5 in one flip-flop at the corridor mouth at (12.5, 13), docs/dwa.md.
+    # cost) 13 with the default 5 x 21 samples (11 with 19 x 21): the route's bends plus flip-flops at the
+    # corridor mouth at (12.5, 13), docs/dwa.md ("Linear-speed samples").
     from gridnav.scenes import load_dwa_static
 
     sc = load_dwa_static()
@@ -170,8 +171,8 @@ def test_sample_set_holds_zero_yaw_rate_and_the_current_command():
         assert ((t[:, 0] == state[3]) & (t[:, 1] == state[4])).any(), "the current command is a candidate"
         vs = np.unique(t[:, 0])
         assert set(vs) == set(t[t[:, 1] == 0.0, 0]), "w = 0 with every sampled v"
-    # default counts: 19 x 21, both odd, so that w = 0 and the current v are grid values (399 in steady state)
-    assert (gridnav.DWAConfig().v_samples, gridnav.DWAConfig().w_samples) == (19, 21)
+    # default counts: 5 x 21, both odd, so that w = 0 and the current v are grid values (105 in steady state)
+    assert (gridnav.DWAConfig().v_samples, gridnav.DWAConfig().w_samples) == (5, 21)
 
 
 # ---- a path that cannot be in metres on the grid (issue 13) ------------------------------------------------
