@@ -31,8 +31,9 @@ def run_one(job: Dict[str, Any]) -> Optional[Dict[str, Any]]:
     seed, density = job["seed"], job["density"]
     g = density_map(density, seed).grid
     nav = gridnav.NavigatorConfig(**job["nav"])
+    cfg = gridnav.DWAConfig(**job["dwa"]) if job["dwa"] else None
     r = gridnav.simulate(g, start_pose(), cell_centre_m(GOAL_CELL, RESOLUTION_M), method=job["method"], obstacles=3,
-                         seed=seed, max_time_s=TIME_LIMIT_S, record_obstacles=True, nav_config=nav)
+                         seed=seed, max_time_s=TIME_LIMIT_S, record_obstacles=True, nav_config=nav, config=cfg)
     out = {"seed": seed, "success": r.success, "reason": r.reason, "time_s": r.time_s, "length_m": r.length_m,
            "recoveries": r.recoveries, "replans": r.replans}
     if not r.success:
@@ -92,6 +93,9 @@ def main(argv=None) -> None:
     ap.add_argument("--no-bounces", action="store_true", help="no bounce images of the discs (predict_bounces=False)")
     ap.add_argument("--as-before", action="store_true", help="--no-recoveries --no-bounces")
     ap.add_argument("--nav", default="{}", help="JSON of further NavigatorConfig fields, e.g. '{\"evade_discs\": true}'")
+    ap.add_argument("--dwa", default="{}",
+                    help="JSON of DWAConfig fields, e.g. '{\"disc_stop_horizon\": 0, \"swept_collision\": false}' (the "
+                         "rules before the braked-stop and swept-arc tests)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--figure", default=None, help="PNG with every failed run")
     ap.add_argument("--json", action="store_true", help="print the rows as JSON")
@@ -103,7 +107,8 @@ def main(argv=None) -> None:
     if a.no_bounces or a.as_before:
         nav["predict_bounces"] = False
     nav.update(json.loads(a.nav))
-    jobs = [{"seed": s, "density": a.density, "method": a.method, "nav": nav} for s in range(lo, hi)]
+    dwa = json.loads(a.dwa)
+    jobs = [{"seed": s, "density": a.density, "method": a.method, "nav": nav, "dwa": dwa} for s in range(lo, hi)]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(a.jobs) as ex:
         rows = [r for r in ex.map(run_one, jobs) if r is not None]

@@ -54,6 +54,8 @@ Validation DwaConfig::validate() const {
   if (!(yaw_rate_share >= 0.0 && yaw_rate_share <= 1.0)) return Validation::fail("yaw_rate_share", "must be in [0, 1]");
   if (!(yaw_reversal_share >= 0.0 && yaw_reversal_share <= 1.0 - yaw_rate_share))
     return Validation::fail("yaw_reversal_share", "must be in [0, 1 - yaw_rate_share]");
+  if (!finite(disc_stop_horizon) || !(disc_stop_horizon >= 0.0) || disc_stop_horizon / dt > 10000.0)
+    return Validation::fail("disc_stop_horizon", "must be finite, >= 0 and <= 10000 dt");
   return Validation{};
 }
 
@@ -298,14 +300,21 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   const DwaConfig& c = *ctx.config;
   const double reach = std::max(std::fabs(c.limits.max_speed), std::fabs(c.limits.min_speed)) * c.predict_time +
                        c.robot_radius + c.clearance_cap;
+  // A disc matters while it can reach the rollout's neighbourhood within the horizon, or the braked stop
+  // (inside that neighbourhood) within disc_stop_horizon.
+  const double disc_time = std::max(c.predict_time, c.disc_stop_horizon);
   for (int i = 0; i < ctx.disc_count; ++i) {
     const MovingDisc& d = ctx.discs[i];
     const double dist = std::hypot(d.x - ctx.state.x, d.y - ctx.state.y) - d.radius;
-    if (dist <= reach + std::hypot(d.vx, d.vy) * c.predict_time) near_.push_back(d);
+    if (dist <= reach + std::hypot(d.vx, d.vy) * disc_time) near_.push_back(d);
   }
   disc_next_.resize(near_.size());
   near_speed_.resize(near_.size());
-  for (std::size_t i = 0; i < near_.size(); ++i) near_speed_[i] = std::hypot(near_[i].vx, near_[i].vy);
+  disc_speed_max_ = 0.0;
+  for (std::size_t i = 0; i < near_.size(); ++i) {
+    near_speed_[i] = std::hypot(near_[i].vx, near_[i].vy);
+    disc_speed_max_ = std::max(disc_speed_max_, near_speed_[i]);
+  }
   if (static_cast<int>(bounds_.size()) < c.steps()) {
     bounds_.resize(static_cast<std::size_t>(c.steps()));
     open_.resize(static_cast<std::size_t>(c.steps()));
@@ -321,6 +330,10 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   // a 0.2 m robot) every pose would be undecided, so it is queried exactly at once, and the Lipschitz skipping
   // then works from exact values.
   exact_first_ = res_ >= 0.5 * exact_within_;
+  now_static_ = c.swept_collision ? static_clearance(ctx.state.x, ctx.state.y) : 0.0;
+  now_disc_ = 1e300;
+  for (const MovingDisc& d : near_)
+    now_disc_ = std::min(now_disc_, std::hypot(d.x - ctx.state.x, d.y - ctx.state.y) - d.radius - c.robot_radius);
   return true;
 }
 
@@ -407,7 +420,7 @@ inline int next_needed(int k, double slack, double rate, int n) {
 }
 }  // namespace
 
-double ClearanceCritic::score(const TrajectoryView& t) {
+double ClearanceCritic::pose_score(const TrajectoryView& t) {
   const double cap = ctx_.config->clearance_cap, r = radius_;
   const double brake = t.v * t.v / (2.0 * ctx_.config->limits.max_accel) + std::fabs(t.v) * t.dt;
   // Consecutive poses of the arc are at most |v| dt apart (chord <= arc) and clearance is 1-Lipschitz:
@@ -448,7 +461,13 @@ double ClearanceCritic::score(const TrajectoryView& t) {
         if (dcl < dyn) dyn = dcl;
         disc_next_[d] = next_needed(k, dcl - cap - kMargin, step + near_speed_[d] * t.dt, t.size);
       }
-      if (dyn <= 0.0) {  // a disc is in contact; the static part only decides the reason
+      if (dyn <= 0.0 && ctx_.config->disc_stop_horizon > 0.0) {
+        // The braked-stop test decides (score()); the rollout scores zero clearance and the static part goes on:
+        // a static contact within the braking distance still rejects.
+        if (contact_k_ < 0) contact_k_ = k;
+        contact_disc_ = true;
+        dyn = 0.0;
+      } else if (dyn <= 0.0) {  // a disc is in contact; the static part only decides the reason
         if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
           double st = 1e300;
           if (k >= static_next) {
@@ -460,6 +479,7 @@ double ClearanceCritic::score(const TrajectoryView& t) {
           reason_ = last_static_ ? "collision_static" : "collision_moving";
           return -1.0;
         }
+        contact_k_ = k;
         return cap;
       }
       if (dyn < min_known) min_known = dyn;
@@ -497,6 +517,8 @@ double ClearanceCritic::score(const TrajectoryView& t) {
         reason_ = "collision_static";
         return -1.0;
       }
+      if (contact_k_ < 0 || k < contact_k_) contact_k_ = k;
+      static_k_ = k;
       return cap;
     }
     // The minimum over the rollout is <= run_ub. The next poses' static clearances are >= lo - j |v| dt, so
@@ -533,6 +555,184 @@ double ClearanceCritic::score(const TrajectoryView& t) {
     }
   }
   return cap - ub;
+}
+
+// ---- moving discs and the arc between poses (score() = pose_score() + these tests) -------------------------------
+namespace {
+// Position at time tau (s) on the arc of constant (v, w) from s (the rollout's formula, evaluated directly).
+inline Point2 arc_point(const UnicycleState& s, double v, double w, double tau) {
+  if (std::fabs(w * tau) < 1e-9) return Point2{s.x + v * tau * std::cos(s.theta), s.y + v * tau * std::sin(s.theta)};
+  const double r = v / w, th = s.theta + w * tau;
+  return Point2{s.x + r * (std::sin(th) - std::sin(s.theta)), s.y - r * (std::cos(th) - std::cos(s.theta))};
+}
+}  // namespace
+
+double ClearanceCritic::clearance_on_arc(const TrajectoryView& t, double tau, bool discs, bool* is_static) const {
+  const Point2 p = arc_point(ctx_.state, t.v, t.w, tau);
+  const double st = static_clearance(p.x, p.y);
+  double dyn = 1e300;
+  if (discs)
+    for (const MovingDisc& d : near_)
+      dyn = std::min(dyn, std::hypot(d.x + d.vx * tau - p.x, d.y + d.vy * tau - p.y) - d.radius - radius_);
+  *is_static = !(dyn < st);
+  return std::min(st, dyn);
+}
+
+int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool discs, bool* is_static) const {
+  discs = discs && !near_.empty();
+  // min(static, discs) changes by at most lip per second along the arc (1-Lipschitz in position; the robot moves
+  // at |v|, a disc at its speed): on [ta, tb] it is >= (f(ta) + f(tb) - lip (tb - ta)) / 2.
+  const double lip = std::fabs(t.v) + (discs ? disc_speed_max_ : 0.0);
+  constexpr double kTol = 1e-6;   // m: a segment still undecided at this length counts as a contact
+  constexpr int kBudget = 256;    // clearance evaluations per segment before it counts as a contact
+  struct Piece { double ta, fa, tb, fb; };
+  Piece stack[64];
+  double fa = discs ? std::min(now_static_, now_disc_) : now_static_;
+  if (k_end >= t.size) k_end = t.size - 1;
+  for (int k = 0; k <= k_end; ++k) {
+    const double tb = (k + 1) * t.dt;
+    bool sb = true;
+    double fb = static_clearance(t.poses[k].x, t.poses[k].y);
+    if (discs)
+      for (const MovingDisc& d : near_) {
+        const double c = std::hypot(d.x + d.vx * tb - t.poses[k].x, d.y + d.vy * tb - t.poses[k].y) - d.radius - radius_;
+        if (c < fb) {
+          fb = c;
+          sb = false;
+        }
+      }
+    if (fb <= 0.0) {
+      *is_static = sb;
+      return k;
+    }
+    // (fa <= 0: the robot is in contact now, which no command changes; the segment is not held against it.)
+    if (fa > 0.0 && !(0.5 * (fa + fb - lip * t.dt) > 0.0)) {
+      int n = 0, evals = 0;
+      stack[n++] = Piece{k * t.dt, fa, tb, fb};
+      while (n > 0) {
+        const Piece q = stack[--n];
+        if (0.5 * (q.fa + q.fb - lip * (q.tb - q.ta)) > 0.0) continue;
+        bool st = true;
+        if (lip * (q.tb - q.ta) < kTol || ++evals > kBudget || n + 2 > 64) {
+          clearance_on_arc(t, 0.5 * (q.ta + q.tb), discs, &st);
+          *is_static = st;
+          return k;
+        }
+        const double tm = 0.5 * (q.ta + q.tb);
+        const double fm = clearance_on_arc(t, tm, discs, &st);
+        if (fm <= 0.0) {
+          *is_static = st;
+          return k;
+        }
+        stack[n++] = Piece{tm, fm, q.tb, q.fb};
+        stack[n++] = Piece{q.ta, q.fa, tm, fm};
+      }
+    }
+    fa = fb;
+  }
+  return -1;
+}
+
+int ClearanceCritic::braked_disc_contact(const TrajectoryView& t, int brake_step, double* clearance) const {
+  const DwaConfig& c = *ctx_.config;
+  const int n = std::max(1, static_cast<int>(std::lround(c.disc_stop_horizon / t.dt)));
+  const double speed = std::fabs(t.v), dv = c.limits.max_accel * t.dt;
+  if (brake_step < 1) brake_step = 1;
+  double u = speed, arc = 0.0, prev = now_disc_;
+  Point2 p{ctx_.state.x, ctx_.state.y};
+  for (int j = 0; j < n; ++j) {
+    const double tj = (j + 1) * t.dt;
+    if (j < brake_step && j < t.size) {  // the candidate's own poses until braking starts
+      p = Point2{t.poses[j].x, t.poses[j].y};
+      arc = speed * tj;
+    } else {
+      u = std::max(0.0, u - dv);  // full deceleration along the candidate's arc (v and w scaled together, as Dwa brakes)
+      if (u > 0.0) {
+        arc += u * t.dt;
+        p = arc_point(ctx_.state, t.v, t.w, arc / speed);
+      }
+    }
+    double cl = 1e300;
+    for (const MovingDisc& d : near_)
+      cl = std::min(cl, std::hypot(d.x + d.vx * tj - p.x, d.y + d.vy * tj - p.y) - d.radius - radius_);
+    if (cl <= 0.0 || !(0.5 * (cl + prev - (u + disc_speed_max_) * t.dt) > 0.0)) {
+      *clearance = std::min(cl, 0.0);
+      return j;
+    }
+    prev = cl;
+  }
+  return -1;
+}
+
+double ClearanceCritic::score(const TrajectoryView& t) {
+  contact_k_ = -1;
+  contact_disc_ = false;
+  braked_reject_ = false;
+  static_k_ = -1;
+  double cost = pose_score(t);
+  if (cost < 0.0 || t.size <= 0) return cost;
+  const DwaConfig& c = *ctx_.config;
+  const double cap = c.clearance_cap;
+  const bool braked_test = c.disc_stop_horizon > 0.0 && !near_.empty();
+  if (c.swept_collision) {
+    const double brake = t.v * t.v / (2.0 * c.limits.max_accel) + std::fabs(t.v) * t.dt;
+    int k = -1;
+    bool st = true;
+    if (contact_k_ < 0) {
+      // No contact at a pose: cap - cost is the exact minimum over the poses; when it and the start are more than
+      // half a step clear, every segment is (the Lipschitz bound), which is the usual case.
+      const double lip_dt = (std::fabs(t.v) + disc_speed_max_) * t.dt;
+      if (!(std::min(cap - cost, std::min(now_static_, now_disc_)) > 0.5 * lip_dt + 1e-9))
+        k = swept_contact(t, t.size - 1, true, &st);
+    } else {
+      // A contact later on the rollout: the arc within the braking distance must be statically clear (the braked
+      // robot drives along it); those poses passed, the segments between them are checked here.
+      int kb = 0;
+      while (kb + 1 < t.size && std::fabs(t.v) * ((kb + 1) * t.dt) <= brake) ++kb;
+      k = swept_contact(t, kb, false, &st);
+    }
+    if (k >= 0) {
+      const bool within = std::fabs(t.v) * (k * t.dt) <= brake || k == 0;
+      if (within && (st || !braked_test)) {
+        last_static_ = st;
+        reason_ = st ? "collision_static" : "collision_moving";
+        return -1.0;
+      }
+      if (!st) contact_disc_ = true;
+      if (st && (static_k_ < 0 || k < static_k_)) static_k_ = k;
+      if (contact_k_ < 0 || k < contact_k_) contact_k_ = k;
+      cost = cap;
+    }
+  }
+  // Inevitable collision states: the rollout meets something, so it is no escape by itself; the candidate is
+  // admissible only if braking (after its first dt) keeps clear of the discs up to disc_stop_horizon.
+  // Two braking manoeuvres are tried: at once (after the first dt), and, when the rollout meets the static map
+  // first, as late as the static map allows (the robot drives on and stops in front of the obstacle, which
+  // outruns a disc coming from behind).
+  if (braked_test && contact_k_ >= 0) {
+    double cl = 0.0;
+    int j = braked_disc_contact(t, 1, &cl);
+    if (j >= 0 && static_k_ >= 0 && t.v != 0.0) {
+      const double speed = std::fabs(t.v);
+      const int late = static_cast<int>(std::floor((speed * static_k_ * t.dt - t.v * t.v / (2.0 * c.limits.max_accel)) /
+                                                   (speed * t.dt)));
+      double cl2 = 0.0;
+      const int j2 = late > 1 ? braked_disc_contact(t, late, &cl2) : j;
+      if (j2 < 0 || j2 > j || (j2 == j && cl2 > cl)) {
+        j = j2;
+        cl = cl2;
+      }
+    }
+    if (j >= 0) {
+      braked_reject_ = true;
+      contact_time_ = std::max(j, contact_k_) * t.dt + t.dt;
+      contact_clearance_ = cl;
+      last_static_ = false;
+      reason_ = "collision_moving";
+      return -1.0;
+    }
+  }
+  return cost;
 }
 
 bool VelocityCritic::prepare(const CriticContext& ctx) {
@@ -702,6 +902,15 @@ double Dwa::adaptive_k2(double v, double w, double w_dl, double w_do, double k2_
   return clampd(finite(k2) ? k2 : k2_max, k2_min, k2_max);
 }
 
+void Dwa::note_fallback(int c) {
+  const double t = clearance_.last_contact_time(), cl = clearance_.last_contact_clearance();
+  if (fallback_ < 0 || t > fallback_time_ + 1e-9 || (t > fallback_time_ - 1e-9 && cl > fallback_clearance_)) {
+    fallback_ = c;
+    fallback_time_ = t;
+    fallback_clearance_ = cl;
+  }
+}
+
 Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Point2* path, int path_size,
                  const MovingDisc* discs, int disc_count, DwaCommand* out) {
   if (out == nullptr || !config_.validate().ok()) return Status::InvalidArgument;
@@ -817,6 +1026,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
     sum_s[j] = 0.0;
   }
   int scored = 0;
+  fallback_ = -1;
   const double c0 = std::cos(s.theta), s0 = std::sin(s.theta);  // shared by every rollout of this cycle
   for (int iw = 0; iw < nw; ++iw) {
     w_cos_[iw] = std::cos(w_axis_[iw] * dt);
@@ -846,6 +1056,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
           while (r < out->n_reasons && out->rejections[r].reason != why) ++r;
           if (r == out->n_reasons && r < DwaCommand::kMaxReasons) out->rejections[out->n_reasons++] = RejectTally{why, 0};
           if (r < DwaCommand::kMaxReasons) ++out->rejections[r].count;
+          if (critics_[j] == &clearance_ && clearance_.last_rejection_braked()) note_fallback(c);
           break;
         }
         raw_[c * 4 + j] = cost;
@@ -870,6 +1081,15 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   }
   if (scored == 0) {
     out->feasible = false;
+    if (config_.disc_fallback && fallback_ >= 0) {
+      // Every candidate leads to a predicted disc contact, and braking waits for a disc that keeps coming: drive
+      // the one whose contact comes latest (it passed the static rule, so the robot can still stop on its arc).
+      out->v = cand_v_[fallback_];
+      out->w = cand_w_[fallback_];
+      best_.resize(poses_.size());
+      rollout(s, out->v, out->w, dt, steps, best_.data());
+      return Status::Success;
+    }
     brake(out);
     best_.clear();
     return Status::Success;

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "gridnav/path_smoothing.hpp"
+#include "gridnav/world.hpp"
 #include "segment_box.hpp"
 
 namespace gridnav {
@@ -561,9 +562,12 @@ bool Navigator::run_recovery(const NavInput& in, NavOutput* out) {
         const double speed = R.backup_speed_mps;
         const int steps = static_cast<int>(std::ceil(R.simulate_ahead_s / dt));
         const double r = config_.dwa.robot_radius;
+        // The robot stops after the manoeuvre's end too: its braking distance counts (was left out: a back-up
+        // that ended 4 cm in front of a wall slid into it while braking, tuning map 20114 at 30 %).
+        const double stop_m = speed * speed / (2.0 * L.max_accel) + speed * dt;
         for (int k = 1; k <= steps && !rec_stopping_; ++k) {
           const double d = speed * k * dt;
-          if (d > R.backup_distance_m - done + speed * dt) break;
+          if (d > R.backup_distance_m - done + stop_m) break;
           const Point2 q{s.x - d * std::cos(s.theta), s.y - d * std::sin(s.theta)};
           if (clearance_exact(known_, q, r + known_.resolution(), config_.dwa.unknown_is_free) < r) rec_stopping_ = true;
           for (int j = 0; j < in.disc_count && !rec_stopping_; ++j) {
@@ -591,38 +595,31 @@ int Navigator::prepare_discs(const MovingDisc* discs, int n) {
   discs_.clear();
   const double margin = config_.disc_margin_m;
   const double dt = config_.dwa.dt;
-  const int steps = config_.dwa.steps();
-  auto blocked = [this](double x, double y) {
-    const Cell2 c = known_.world_to_cell(Point2{x, y});
-    return !known_.is_free(c.x, c.y, config_.dwa.unknown_is_free);
-  };
+  // The discs' motion is predicted over the rollout horizon, or the DWA's braked-stop horizon if longer.
+  const int steps = std::max(config_.dwa.steps(),
+                             static_cast<int>(std::ceil(config_.dwa.disc_stop_horizon / dt - 1e-9)));
   for (int i = 0; i < n; ++i) {
     MovingDisc d = discs[i];
     d.radius += margin;
     discs_.push_back(d);
     if (!config_.predict_bounces) continue;
-    // First bounce along each axis within the horizon (the world's rule: the leading edge enters a blocked
-    // cell); after it the disc moves like its mirror image d' = (x + 2 vx tb, y) with velocity (-vx, vy).
-    const MovingDisc& o = discs[i];
-    for (int axis = 0; axis < 2; ++axis) {
-      const double v = axis == 0 ? o.vx : o.vy;
-      if (std::fabs(v) < 1e-9) continue;
-      for (int k = 1; k <= steps; ++k) {
-        const double t = k * dt;
-        const double ex = axis == 0 ? o.x + o.vx * t + std::copysign(o.radius, o.vx) : o.x;
-        const double ey = axis == 1 ? o.y + o.vy * t + std::copysign(o.radius, o.vy) : o.y;
-        if (!blocked(ex, ey)) continue;
-        MovingDisc img = d;
-        if (axis == 0) {
-          img.x = o.x + 2.0 * o.vx * t;
-          img.vx = -o.vx;
-        } else {
-          img.y = o.y + 2.0 * o.vy * t;
-          img.vy = -o.vy;
-        }
-        discs_.push_back(img);
-        break;
-      }
+    // The disc's own motion on the known map (the world's rule, move_disc), step by step: after each of its
+    // first kBounceImages bounces it moves like the constant-velocity image that passes through its state then,
+    // x_img(t) = x(tb) + v' (t - tb) (method of images; for one flat wall the mirror image).
+    constexpr int kBounceImages = 2;
+    MovingDisc o = discs[i];
+    int images = 0;
+    for (int k = 1; k <= steps && images < kBounceImages; ++k) {
+      const double vx = o.vx, vy = o.vy;
+      move_disc(known_, &o, dt, config_.dwa.unknown_is_free);
+      if (o.vx == vx && o.vy == vy) continue;
+      const double t = k * dt;
+      MovingDisc img = o;
+      img.x = o.x - o.vx * t;
+      img.y = o.y - o.vy * t;
+      img.radius += margin;
+      discs_.push_back(img);
+      ++images;
     }
   }
   return static_cast<int>(discs_.size());

@@ -49,30 +49,33 @@ int World::sense(Point2 robot, Cell2* out, int capacity) {
   return n;
 }
 
-void World::move_discs(double dt) {
-  auto blocked = [this](double x, double y) {
-    const Cell2 c = truth_.world_to_cell(Point2{x, y});
-    return !truth_.is_free(c.x, c.y);
+void move_disc(const Grid& map, MovingDisc* disc, double dt, bool unknown_is_free) {
+  auto blocked = [&map, unknown_is_free](double x, double y) {
+    const Cell2 c = map.world_to_cell(Point2{x, y});
+    return !map.is_free(c.x, c.y, unknown_is_free);
   };
-  for (MovingDisc& d : discs_) {
-    double vx = d.vx, vy = d.vy;
-    double nx = d.x + vx * dt;
-    if (blocked(nx + std::copysign(d.radius, vx), d.y)) {
-      vx = -vx;
-      nx = d.x + vx * dt;
-      if (blocked(nx + std::copysign(d.radius, vx), d.y)) nx = d.x;
-    }
-    double ny = d.y + vy * dt;
-    if (blocked(nx, ny + std::copysign(d.radius, vy))) {
-      vy = -vy;
-      ny = d.y + vy * dt;
-      if (blocked(nx, ny + std::copysign(d.radius, vy))) ny = d.y;
-    }
-    d.x = nx;
-    d.y = ny;
-    d.vx = vx;
-    d.vy = vy;
+  MovingDisc& d = *disc;
+  double vx = d.vx, vy = d.vy;
+  double nx = d.x + vx * dt;
+  if (blocked(nx + std::copysign(d.radius, vx), d.y)) {
+    vx = -vx;
+    nx = d.x + vx * dt;
+    if (blocked(nx + std::copysign(d.radius, vx), d.y)) nx = d.x;
   }
+  double ny = d.y + vy * dt;
+  if (blocked(nx, ny + std::copysign(d.radius, vy))) {
+    vy = -vy;
+    ny = d.y + vy * dt;
+    if (blocked(nx, ny + std::copysign(d.radius, vy))) ny = d.y;
+  }
+  d.x = nx;
+  d.y = ny;
+  d.vx = vx;
+  d.vy = vy;
+}
+
+void World::move_discs(double dt) {
+  for (MovingDisc& d : discs_) move_disc(truth_, &d, dt);
 }
 
 Contact World::contact(Point2 p, double radius_m) const {

@@ -118,6 +118,9 @@ void bind_dwa(py::module_& m) {
       .def_readwrite("yaw_reversal_share", &DwaConfig::yaw_reversal_share)
       .def_readwrite("lookahead", &DwaConfig::lookahead)
       .def_readwrite("unknown_is_free", &DwaConfig::unknown_is_free)
+      .def_readwrite("swept_collision", &DwaConfig::swept_collision)
+      .def_readwrite("disc_stop_horizon", &DwaConfig::disc_stop_horizon)
+      .def_readwrite("disc_fallback", &DwaConfig::disc_fallback)
       .def("validate", &DwaConfig::validate)
       .def("steps", &DwaConfig::steps);
   py::class_<DwaCommand>(m, "DwaCommand", "Output of one DWA control cycle.")

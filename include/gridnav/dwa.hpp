@@ -92,6 +92,22 @@ struct DwaConfig {
   double yaw_reversal_share = 0.1;
   double lookahead = 3.0;       ///< metres: sub-goal search radius along the global path
   bool unknown_is_free = false; ///< treat unknown cells as free for clearance
+  /// Collision decisions also cover the arc between consecutive rollout poses, not only the poses (the braking
+  /// robot's poses fall between them): clearance is 1-Lipschitz along the arc, so a segment whose end clearances
+  /// c_a, c_b satisfy (c_a + c_b - L) / 2 > 0 (L = |v| dt, plus the disc's speed times dt for discs) is clear;
+  /// other segments are bisected (exact to 1 um). A contact between poses k - 1 and k counts as one at pose k.
+  bool swept_collision = true;
+  /// Seconds from now for which the robot's braked stop must stay clear of every predicted moving disc (an
+  /// inevitable-collision-state test, Fraichard & Asama 2004, with braking as the evasive manoeuvre): a candidate
+  /// whose rollout meets a disc anywhere, or a static obstacle beyond the braking distance, is admissible only
+  /// when one dt of (v, w) followed by full deceleration along its arc, then standing, keeps clear of the discs'
+  /// predicted positions up to this time. 0 disables the test: Fox et al.'s rule for discs too (a disc contact
+  /// within the braking distance rejects, a later one is admissible with zero clearance).
+  double disc_stop_horizon = 2.0;
+  /// With disc_stop_horizon > 0, when no candidate is admissible: drive the candidate that passes the static
+  /// rule and whose first predicted disc contact (of its rollout or of its braked stop, whichever is later) is
+  /// latest, instead of braking along the current arc (which waits for a disc that keeps coming).
+  bool disc_fallback = true;
   /// Success when the limits are valid and every other value is finite and in range; otherwise
   /// InvalidArgument naming the first failing field ("weights.heading", "v_samples", ...).
   Validation validate() const;
@@ -222,12 +238,40 @@ class ClearanceCritic : public TrajectoryCritic {
  public:
   const char* name() const override { return "clearance"; }
   bool prepare(const CriticContext& ctx) override;
+  /// pose_score() (the poses), then the arc between poses (config.swept_collision) and the braked-stop test
+  /// against discs (config.disc_stop_horizon).
   double score(const TrajectoryView& t) override;
   const char* reject_reason() const override { return reason_; }
   double cost_bound() const override { return ctx_.config ? ctx_.config->clearance_cap : 1.0; }  ///< clearance_cap
   /// Clearance (m) of the robot disc at pose p at time t_s (negative = overlap).
   double clearance_at(double x, double y, double t_s) const;
+  /// True when the last score() rejected by the braked-stop test against discs (config.disc_stop_horizon);
+  /// then last_contact_time() (s) is the later first disc contact of the rollout and of the braked stop, and
+  /// last_contact_clearance() (m, <= 0) the clearance then: the Dwa's fallback prefers late, shallow contacts.
+  bool last_rejection_braked() const { return braked_reject_; }
+  double last_contact_time() const { return contact_time_; }            ///< seconds, see last_rejection_braked()
+  double last_contact_clearance() const { return contact_clearance_; }  ///< metres, see last_rejection_braked()
+  /// First time step j (at (j + 1) dt) at which the braked stop of candidate t (brake_step >= 1 steps of (v, w),
+  /// then full deceleration a_v along its arc, then standing) meets a predicted disc, up to
+  /// config.disc_stop_horizon (between steps: the 1-Lipschitz bound with L = (robot speed + disc speed) dt); -1
+  /// when it stays clear. *clearance receives the clearance at that step. Discs as prepared (the near ones).
+  int braked_disc_contact(const TrajectoryView& t, int brake_step, double* clearance) const;
+  /// First pose k <= k_end such that the arc between pose k - 1 (the robot's state for k = 0) and pose k touches
+  /// the static map (and, with discs, a predicted disc), decided with the Lipschitz bound and bisection; -1 when
+  /// none. *is_static says which obstacle (the static one on ties).
+  int swept_contact(const TrajectoryView& t, int k_end, bool discs, bool* is_static) const;
  private:
+  double pose_score(const TrajectoryView& t);  // the clearance cost decided at the rollout poses (see the class)
+  // min(static, discs at tau when `discs`) at time tau (s) along the candidate's arc; *is_static: which is lower
+  double clearance_on_arc(const TrajectoryView& t, double tau, bool discs, bool* is_static) const;
+  int contact_k_ = -1;          // pose_score(): first pose in contact that did not reject (-1: none)
+  int static_k_ = -1;           // first pose in contact with the static map (beyond the braking distance), -1: none
+  bool contact_disc_ = false;   // pose_score(): a disc was in contact at a pose (decided by the braked-stop test)
+  bool braked_reject_ = false;
+  double contact_time_ = 0.0, contact_clearance_ = 0.0;
+  double now_static_ = 0.0;     // static clearance of the robot's current position
+  double now_disc_ = 1e300;     // clearance of the robot's current position to the near discs now
+  double disc_speed_max_ = 0.0; // fastest near disc, m/s
   CriticContext ctx_{};
   bool axis_aligned_ = true;
   double ox_ = 0.0, oy_ = 0.0, inv_res_ = 1.0;
@@ -310,7 +354,7 @@ struct RejectTally {
 struct DwaCommand {
   double v = 0.0;                  ///< commanded linear speed, m/s
   double w = 0.0;                  ///< commanded yaw rate, rad/s
-  bool feasible = false;           ///< false when every candidate was rejected (v, w then brake)
+  bool feasible = false;           ///< false when every candidate was rejected (v, w then brake, or disc_fallback's)
   bool goal_reached = false;       ///< the robot is within goal_tolerance of the goal (v, w brake)
   int candidates = 0;              ///< velocity pairs sampled
   int scored = 0;                  ///< candidates that no critic rejected
@@ -363,6 +407,9 @@ class Dwa {
   std::vector<double> v_axis_, w_axis_;  // window_samples() of this cycle
   std::vector<double> w_cos_, w_sin_;    // cos / sin of w dt per yaw rate sample
   std::vector<std::uint8_t> ok_;
+  void note_fallback(int c);   // candidate c was rejected by the braked-stop test: keep it if its contact is latest
+  int fallback_ = -1;          // candidate for config.disc_fallback (latest disc contact), -1: none
+  double fallback_time_ = 0.0, fallback_clearance_ = 0.0;
   double sum_s_[4] = {0, 0, 0, 0};
   bool active_[4] = {false, false, false, false};
   int last_n_ = 0;

@@ -22,6 +22,12 @@ enum class Contact : std::uint8_t {
   Moving,    ///< a moving disc
 };
 
+/// One disc's motion for dt on `map` (the world's rule, World::move_discs): constant velocity, a velocity
+/// component reflected when the disc's leading edge along that axis would enter a blocked cell (unknown cells are
+/// blocked unless unknown_is_free) or leave the map; the second axis uses the first's new position; a disc that
+/// cannot move along an axis either way stays. The Navigator predicts the discs' bounces with it.
+void move_disc(const Grid& map, MovingDisc* d, double dt, bool unknown_is_free = false);
+
 /// The simulated world: true map, moving discs, hidden obstacle cells and the sensor that reveals them.
 class World {
  public:

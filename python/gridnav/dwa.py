@@ -52,6 +52,14 @@ class DWAConfig:
             docs/dwa.md "Smooth driving"). Optimised DWA only, like path_weight.
         lookahead: sub-goal search radius / carrot distance along the global path [m] (3.0).
         unknown_is_free: treat unknown cells as free (False).
+        swept_collision: collision decisions also cover the arc between consecutive rollout poses (Lipschitz
+            bound and bisection, exact to 1 um), not only the poses (True; docs/dwa.md "Done when (issue 11)").
+        disc_stop_horizon: seconds for which the braked stop must stay clear of every predicted moving disc
+            [s]: a candidate whose rollout meets a disc (or a static obstacle beyond the braking distance) is
+            admissible only when braking along its arc after one dt, then standing, keeps clear of the discs
+            up to this time (an inevitable-collision-state test). 0 = Fox et al.'s braking rule for discs too.
+        disc_fallback: with disc_stop_horizon > 0, when no candidate is admissible drive the statically
+            admissible one whose first predicted disc contact is latest instead of braking (True).
     """
 
     max_speed: float = 0.3
@@ -76,6 +84,9 @@ class DWAConfig:
     yaw_reversal_share: float = 0.1
     lookahead: float = 3.0
     unknown_is_free: bool = False
+    swept_collision: bool = True
+    disc_stop_horizon: float = 2.0
+    disc_fallback: bool = True
 
     def __post_init__(self) -> None:
         # Types are checked here; every range is checked once, by the core's DwaConfig::validate().
@@ -83,7 +94,7 @@ class DWAConfig:
             val = getattr(self, f.name)
             if f.name in ("v_samples", "w_samples"):
                 check_int(val, f.name, minimum=-(2**31), maximum=2**31 - 1)
-            elif f.name == "unknown_is_free":
+            elif f.name in ("unknown_is_free", "swept_collision", "disc_fallback"):
                 check_bool(val, f.name)
             else:
                 if isinstance(val, (bool, np.bool_)) or not isinstance(val, numbers.Real):
@@ -127,6 +138,8 @@ class DWAConfig:
         c.clearance_cap, c.yaw_rate_share = float(self.clearance_cap), float(self.yaw_rate_share)
         c.yaw_reversal_share = float(self.yaw_reversal_share)
         c.lookahead, c.unknown_is_free = float(self.lookahead), bool(self.unknown_is_free)
+        c.swept_collision, c.disc_stop_horizon = bool(self.swept_collision), float(self.disc_stop_horizon)
+        c.disc_fallback = bool(self.disc_fallback)
         return c
 
 

@@ -255,7 +255,9 @@ TEST(Dwa, BrakingStaysOnTheCurrentArc) {
   // curvature w / v; braking w to 0 independently would straighten the path (into the obstacle the robot
   // was turning around).
   Grid g(40, 40, 0.1);
-  Dwa dwa;
+  DwaConfig cfg;
+  cfg.disc_fallback = false;  // braking, not the fallback towards the latest disc contact (DwaBrakedStop.*)
+  Dwa dwa(cfg);
   DwaCommand cmd;
   const double v0 = 0.3, w0 = 0.8, R = v0 / w0;
   UnicycleState s{2.0, 1.0, 0.0, v0, w0};
@@ -488,6 +490,10 @@ TEST(DwaExactCollision, ClearanceCriticEqualsThePoseByPoseExactReference) {
       c.limits.max_yaw_rate = 2.84;
     }
     c.unknown_is_free = trial == 1;
+    // The reference decides at the poses with Fox et al.'s rule: the swept-arc and braked-stop tests are off
+    // here (their own tests: DwaSweptArc.*, DwaBrakedStop.*).
+    c.swept_collision = false;
+    c.disc_stop_horizon = 0.0;
     std::vector<MovingDisc> discs;
     if (trial % 3 == 0) {
       const Point2 o = g.cell_to_world(n / 2.0, n / 2.0);
@@ -600,4 +606,99 @@ TEST(DwaNoHeap, StepAllocatesNothingAfterTheFirstCycleOnAMap) {
     }
     EXPECT_EQ(g_allocations, before) << (optimized ? "optimised" : "plain");
   }
+}
+
+TEST(DwaSweptArc, AContactBetweenTwoPosesRejects) {
+  // A robot (radius 0.2) passing 0.19 m above the top edge of a block, with the poses 0.24 m apart on either side
+  // of it: both poses are 2.5 mm clear of the block's corners, the arc between them overlaps the block by 1 cm.
+  // The pose rule admits the candidate, the swept-arc test rejects it.
+  Grid g(20, 20, 0.1);
+  g.set(10, 10, kOccupied);  // the square [1.0, 1.1] x [1.0, 1.1]
+  DistanceField f;
+  f.compute(g);
+  DwaConfig c;
+  c.swept_collision = false;
+  CriticContext ctx = context(g, f, c);
+  ctx.state = {0.69, 1.29, 0.0, 2.4, 0.0};
+  Pose2 poses[3];
+  rollout(ctx.state, 2.4, 0.0, c.dt, 3, poses);
+  ASSERT_NEAR(poses[0].x, 0.93, 1e-12);
+  ClearanceCritic cc;
+  cc.prepare(ctx);
+  const TrajectoryView tv{2.4, 0.0, c.dt, poses, 3};
+  EXPECT_GE(cc.score(tv), 0.0) << "the pose rule admits it (every pose is clear)";
+  c.swept_collision = true;
+  cc.prepare(ctx);
+  EXPECT_LT(cc.score(tv), 0.0);
+  EXPECT_STREQ(cc.reject_reason(), "collision_static");
+  bool is_static = false;
+  EXPECT_EQ(cc.swept_contact(tv, 2, false, &is_static), 1);  // between pose 0 and pose 1
+  EXPECT_TRUE(is_static);
+  // 1 mm higher the arc clears the block: no false contact.
+  ctx.state.y = 1.1 + 0.201;
+  rollout(ctx.state, 2.4, 0.0, c.dt, 3, poses);
+  cc.prepare(ctx);
+  EXPECT_GE(cc.score(tv), 0.0);
+  EXPECT_EQ(cc.swept_contact(tv, 2, false, &is_static), -1);
+}
+
+TEST(DwaBrakedStop, ADiscThatReachesTheStoppedRobotRejects) {
+  // Head-on disc in open space: the rollout at 0.3 m/s meets it at t = 1.3 s, beyond the braking distance
+  // (0.255 m, poses 0..8), so Fox et al.'s rule admits the candidate (zero clearance score). Braking stops the
+  // robot at x = 5.24 m at t = 1.5 s, and the disc, which keeps coming, reaches it at t = 1.7 s < 2 s.
+  Grid g(20, 20, 1.0);
+  DistanceField f;
+  f.compute(g);
+  DwaConfig c;
+  c.disc_stop_horizon = 0.0;
+  const MovingDisc d{6.2, 5.0, -0.3, 0.0, 0.25};
+  CriticContext ctx = context(g, f, c);
+  ctx.state = {5.0, 5.0, 0.0, 0.3, 0.0};
+  ctx.discs = &d;
+  ctx.disc_count = 1;
+  std::vector<Pose2> poses(static_cast<std::size_t>(c.steps()));
+  rollout(ctx.state, 0.3, 0.0, c.dt, c.steps(), poses.data());
+  const TrajectoryView tv{0.3, 0.0, c.dt, poses.data(), c.steps()};
+  ClearanceCritic cc;
+  cc.prepare(ctx);
+  EXPECT_NEAR(cc.score(tv), c.clearance_cap, 1e-12) << "Fox et al.: admissible, contact after the braking distance";
+  c.disc_stop_horizon = 2.0;
+  cc.prepare(ctx);
+  EXPECT_LT(cc.score(tv), 0.0);
+  EXPECT_STREQ(cc.reject_reason(), "collision_moving");
+  EXPECT_TRUE(cc.last_rejection_braked());
+  double cl = 1.0;
+  const int j = cc.braked_disc_contact(tv, 1, &cl);
+  EXPECT_GE(j, 15);  // after the robot has stopped (t = 1.5 s)
+  EXPECT_LE(j, 19);
+  EXPECT_LE(cl, 0.0);
+  // A disc that stops short of the stopped robot within the horizon (it starts 0.8 m farther) is no reason to reject.
+  const MovingDisc far{7.0, 5.0, -0.3, 0.0, 0.25};
+  ctx.discs = &far;
+  cc.prepare(ctx);
+  EXPECT_GE(cc.score(tv), 0.0);
+  EXPECT_EQ(cc.braked_disc_contact(tv, 1, &cl), -1);
+  // The validation names the field.
+  c.disc_stop_horizon = -1.0;
+  EXPECT_STREQ(c.validate().field, "disc_stop_horizon");
+}
+
+TEST(DwaBrakedStop, WithoutAnAdmissibleCandidateTheFallbackDrivesTheLatestContact) {
+  // A disc at 0.5 m/s right behind the robot (0.15 m): every candidate's rollout and braked stop are hit within
+  // the braking distance. Braking waits for it; the fallback drives on (the contact comes later).
+  Grid g(20, 20, 1.0);
+  const MovingDisc d{4.4, 5.0, 0.5, 0.0, 0.25};
+  const UnicycleState s{5.0, 5.0, 0.0, 0.3, 0.0};
+  DwaConfig c;
+  c.disc_fallback = false;
+  DwaCommand braked, fallback;
+  Dwa plain(c);
+  ASSERT_EQ(plain.step(s, {15.0, 5.0}, g, nullptr, 0, &d, 1, &braked), Status::Success);
+  EXPECT_FALSE(braked.feasible);
+  EXPECT_NEAR(braked.v, 0.3 - c.limits.max_accel * c.dt, 1e-12);
+  c.disc_fallback = true;
+  Dwa with_fallback(c);
+  ASSERT_EQ(with_fallback.step(s, {15.0, 5.0}, g, nullptr, 0, &d, 1, &fallback), Status::Success);
+  EXPECT_FALSE(fallback.feasible);
+  EXPECT_GT(fallback.v, braked.v + 1e-9);
 }
