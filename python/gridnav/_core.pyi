@@ -1225,7 +1225,9 @@ class DwaConfig:
     """
     Every parameter of the C++ DWA (see gridnav.DWAConfig).
     """
+    disc_fallback: bool
     limits: DwaLimits
+    swept_collision: bool
     unknown_is_free: bool
     weights: DwaWeights
     def __init__(self) -> None:
@@ -1239,6 +1241,12 @@ class DwaConfig:
         ...
     @clearance_cap.setter
     def clearance_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def disc_stop_horizon(self) -> float:
+        ...
+    @disc_stop_horizon.setter
+    def disc_stop_horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def dt(self) -> float:

@@ -199,3 +199,18 @@ def test_step_refuses_a_cell_path():
         dwa.step(state, goal, g, obstacles=np.array([[0.0, 0.0, 0.0, 0.0, -0.5]]))
     with pytest.raises(ValueError, match="obstacles contains NaN"):
         dwa.step(state, goal, g, obstacles=[[0.0, 0.0, np.inf, 0.0, 0.5]])
+
+
+def test_disc_and_swept_fields_are_checked_and_reach_the_core():
+    c = gridnav.DWAConfig(disc_stop_horizon=1.5, swept_collision=False, disc_fallback=False).to_core()
+    assert (c.disc_stop_horizon, c.swept_collision, c.disc_fallback) == (1.5, False, False)
+    d = gridnav.DWAConfig()
+    assert (d.disc_stop_horizon, d.swept_collision, d.disc_fallback) == (2.0, True, True)
+    with pytest.raises(ValueError, match="disc_stop_horizon"):
+        gridnav.DWAConfig(disc_stop_horizon=-0.5)
+    with pytest.raises(ValueError, match="disc_stop_horizon"):
+        gridnav.DWAConfig(disc_stop_horizon=float("nan"))
+    with pytest.raises(TypeError, match="swept_collision"):
+        gridnav.DWAConfig(swept_collision=1)
+    with pytest.raises(TypeError, match="disc_fallback"):
+        gridnav.DWAConfig(disc_fallback="yes")
