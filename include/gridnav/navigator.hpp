@@ -220,6 +220,9 @@ class Navigator {
   const Grid& planning_map() const { return planning_; }     ///< the inflated map the global planner plans on
   const std::vector<Point2>& path() const { return path_; }  ///< current global path, world metres
   int path_version() const { return path_version_; }         ///< increases with every new path (0 = none)
+  /// The discs given to the DWA in the last cycle: each with disc_margin_m, then its bounce images
+  /// (predict_bounces); empty when neither applies (the DWA then gets the input discs as they are).
+  const std::vector<MovingDisc>& dwa_discs() const { return discs_; }
   NavGoal goal() const { return goal_; }                     ///< current goal (after a tolerance snap)
   NavState state() const { return state_; }                  ///< navigation state
   NavFailure failure() const { return failure_; }            ///< why it failed (None unless Failed)

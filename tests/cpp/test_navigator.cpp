@@ -483,3 +483,39 @@ TEST(World, DiscsBounceSensingAndContact) {
   const Cell2 outside{10, 0};
   EXPECT_EQ(w.reset(g, &outside, 1, nullptr, 0, 1.0), Status::InvalidArgument);
 }
+
+TEST(Navigator, BounceImagesFollowTheWorldsOwnRule) {
+  // A disc moving down-left just above a free cell (17, 6) whose left neighbour (16, 6) is blocked: the world moves
+  // x first and tests the y bounce at the moved x (16.99: cell 16), so the disc bounces at once. The former
+  // prediction tested at the current x (cell 17, free) and missed it (tuning map 20030 at 30 %: a collision).
+  Grid g(20, 20, 1.0);
+  g.set(16, 6, kOccupied);
+  const MovingDisc d{17.02, 7.16, -0.27, -0.12, 0.25};
+  AStarGlobalPlanner planner("astar");
+  NavigatorConfig c = base_config();
+  Navigator nav(c, &planner);
+  ASSERT_EQ(nav.set_map(g), Status::Success);
+  ASSERT_EQ(nav.set_goal(NavGoal{3.0, 17.0}), Status::Success);
+  NavInput in = at(3.0, 12.0);
+  in.discs = &d;
+  in.disc_count = 1;
+  NavOutput out;
+  ASSERT_EQ(nav.step(in, &out), Status::Success);
+  ASSERT_GE(nav.dwa_discs().size(), 2u);
+  World w;
+  ASSERT_EQ(w.reset(g, nullptr, 0, &d, 1, 0.0), Status::Success);
+  const double dt = c.dwa.dt;
+  w.move_discs(dt);
+  const MovingDisc& m = w.discs()[0];
+  ASSERT_GT(m.vy, 0.0) << "the world bounces the disc in the first step";
+  const MovingDisc& img = nav.dwa_discs()[1];
+  EXPECT_EQ(img.vx, m.vx);
+  EXPECT_EQ(img.vy, m.vy);
+  // The image moves exactly like the disc after the bounce (until its next one).
+  for (int k = 1; k <= 10; ++k) {
+    const MovingDisc& now = w.discs()[0];
+    EXPECT_NEAR(img.x + img.vx * k * dt, now.x, 1e-9) << "step " << k;
+    EXPECT_NEAR(img.y + img.vy * k * dt, now.y, 1e-9) << "step " << k;
+    w.move_discs(dt);
+  }
+}
