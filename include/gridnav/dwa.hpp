@@ -226,7 +226,10 @@ class HeadingCritic : public TrajectoryCritic {
 /// clearance is the distance of the robot's disc to the static map, the map border, and every moving disc at
 /// its predicted position at that pose's time. A pose in contact rejects the candidate when the robot could
 /// not brake before it (Fox et al.'s admissibility: travelled arc <= v^2 / (2 a_v) + |v| dt); later
-/// contacts score the full cap.
+/// contacts score the full cap. Two tests follow the poses' (config fields): the arc between poses
+/// (swept_collision: a contact there counts as one at the later pose), and, against moving discs, the braked
+/// stop (disc_stop_horizon: a rollout that meets a disc, or the static map beyond the braking distance, is
+/// admissible only if braking keeps clear of every predicted disc up to that time).
 /// Exact below the cap: the score and every collision decision are those of the exact point-to-square geometry
 /// (tests/cpp/test_dwa.cpp compares it pose by pose with clearance_exact). Per pose the distance field gives
 /// rigorous bounds (distance_lower_bound / distance_upper_bound); the exact distance (ExactClearance, or
