@@ -2,7 +2,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 import gridnav
 import gridnav.plot
@@ -99,6 +99,7 @@ def test_user_arrays_not_modified():
 
 @settings(max_examples=15, deadline=None)
 @given(st.integers(0, 10_000), st.floats(-3, 3), st.floats(0, 0.3), st.floats(-1, 1))
+@example(1441, 1.0, 0.3, 1.0)  # starts on the goal cell
 def test_property_chosen_command_is_admissible(seed, theta, v, w):
     rng = np.random.default_rng(seed)
     occ = rng.random((20, 20)) < 0.2
@@ -111,6 +112,9 @@ def test_property_chosen_command_is_admissible(seed, theta, v, w):
     assert lim.min_speed <= c.v <= lim.max_speed and abs(c.w) <= lim.max_yaw_rate
     assert abs(c.v - v) <= lim.max_accel * lim.dt + 1e-9 or c.v in (lim.min_speed, lim.max_speed)
     t = dwa.candidate_table()
+    if c.goal_reached:  # the start cell is the goal's (seeds 1441, 1516, ...): a braking command, no candidates
+        assert c.candidates == 0 and t.shape == (0, 7) and c.v <= max(v, 0.0) + 1e-12
+        return
     assert t.shape == (c.candidates, 7) and 5 * 21 <= c.candidates <= 7 * 23
     assert int(t[:, 2].sum()) == c.scored
     if c.feasible and not c.goal_reached:
