@@ -278,6 +278,7 @@ def test_cli_inflation_reason_tolerance_and_config(maps_dir, tmp_path):
     (sx, sy), _ = _free_pairs(grid, 0.105, 0.2, 1, 3)[0]
     r = _cli(m, f"--start={sx},{sy}", f"--goal={gx},{gy}", "--preset", "turtlebot3_burger")
     assert r.returncode == 1 and "goal_in_inflation" in r.stdout and "inflated radius 0.305 m" in r.stdout
+    assert "robot radius 0.105 m + inflation 0.2 m from obstacles (turtlebot3_burger robot)" in r.stdout and "--tolerance M" in r.stdout
     r = _cli(m, f"--start={sx},{sy}", f"--goal={gx},{gy}", "--preset", "turtlebot3_burger", "--inflation", "0.02")
     assert "goal_in_inflation" not in r.stdout
     r = _cli(m, f"--start={sx},{sy}", f"--goal={gx},{gy}", "--preset", "turtlebot3_burger", "--tolerance", "0.3",
@@ -289,3 +290,14 @@ def test_cli_inflation_reason_tolerance_and_config(maps_dir, tmp_path):
     assert r.returncode == 2 and "'max_sped'" in r.stderr and "Traceback" not in r.stderr
     r = _cli(m, f"--start={sx},{sy}", f"--goal={gx},{gy}", "--preset", "nope")
     assert r.returncode == 2 and "invalid choice" in r.stderr
+
+
+def test_cli_no_path_says_which_margin_closed_the_map(maps_dir):
+    # The first try: the paper's 0.2 m robot + 0.2 m inflation closes every gap of the TurtleBot3 world.
+    m = str(maps_dir / "ros/turtlebot3_world/map.yaml")
+    r = _cli(m, "--start=-2.0,-0.5", "--goal", "2.0,0.5")
+    assert r.returncode == 1 and "no_path" in r.stdout
+    assert "robot radius 0.2 m + inflation 0.2 m from obstacles (the paper's robot)" in r.stdout
+    assert "--preset" in r.stdout and "turtlebot3_burger" in r.stdout
+    r = _cli(m, "--start=-2.0,-0.5", "--goal", "2.0,0.5", "--preset", "turtlebot3_burger")
+    assert r.returncode == 0 and r.stdout.startswith("optimized-dwa: goal")

@@ -53,6 +53,7 @@ def robot_config(args):
 
 def _run(args) -> int:
     from ..animation import save_gif, save_still
+    from ..robots import preset_names
     from ..navigator import NavigatorConfig
     from ..simulate import simulate
 
@@ -90,6 +91,11 @@ def _run(args) -> int:
               f"{r.replans} replans, {r.recoveries} recoveries")
         if r.message:
             print(f"  {r.message}")
+        if r.reason in ("no_path", "start_in_inflation", "goal_in_inflation"):
+            print(f"  the global path keeps robot radius {cfg.robot_radius:g} m + inflation {args.inflation:g} m from "
+                  f"obstacles ({args.preset or 'the paper' + chr(39) + 's'} robot); for another robot use --preset "
+                  f"{'|'.join(preset_names())} or --robot-radius M, for less margin --inflation M"
+                  + ("" if args.tolerance else ", to move a start or goal out of the margin --tolerance M"))
         if r.goal and (abs(r.goal[0] - gx) > 1e-9 or abs(r.goal[1] - gy) > 1e-9):
             print(f"  goal snapped to ({r.goal[0]:.3f}, {r.goal[1]:.3f}) m (--tolerance {args.tolerance:g})")
         for path in written.values():
