@@ -158,21 +158,8 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     seed = check_int(seed, "seed", minimum=0)
     sensor_range_m = check_real(sensor_range_m, "sensor_range_m", minimum=0.0)
     turn_rate_threshold = check_real(turn_rate_threshold, "turn_rate_threshold", minimum=0.0)
-    if config is None:
-        config = DWAConfig()
-    if not isinstance(config, DWAConfig):
-        raise TypeError(f"config must be a gridnav.DWAConfig, got {type(config).__name__}")
-    if nav_config is None:
-        nav_config = NavigatorConfig()
-    if not isinstance(nav_config, NavigatorConfig):
-        raise TypeError(f"nav_config must be a gridnav.NavigatorConfig, got {type(nav_config).__name__}")
-    overrides = {}
-    if inflation_m is not None:
-        overrides["inflation_m"] = check_real(inflation_m, "inflation_m", minimum=0.0)
-    if stuck_time_s is not None:
-        overrides["path_progress_time_s"] = check_real(stuck_time_s, "stuck_time_s", minimum=0.0, strict=True)
-    if overrides:
-        nav_config = dataclasses.replace(nav_config, **overrides)
+    config = _checked_config(config)
+    nav_config = _checked_nav_config(nav_config, inflation_m, stuck_time_s)
     if global_planner is not None:
         _check_planner(global_planner)
     if callback is not None and not callable(callback):
@@ -197,10 +184,40 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
     out = _core.simulate_navigation(grid, new_cells, discs, sx, sy, sth, gx, gy, gyaw, core_cfg,
                                     core_planner(planner), name, sensor_range_m, max_time_s,
                                     bool(record_obstacles), callback)
+    return _result(out, method, config.dt, turn_rate_threshold, record_obstacles, new_cells)
+
+
+def _checked_config(config: Optional[DWAConfig]) -> DWAConfig:
+    """The run's DWAConfig (DWAConfig() for None); TypeError for anything else."""
+    if config is None:
+        return DWAConfig()
+    if not isinstance(config, DWAConfig):
+        raise TypeError(f"config must be a gridnav.DWAConfig, got {type(config).__name__}")
+    return config
+
+
+def _checked_nav_config(nav_config: Optional[NavigatorConfig], inflation_m: Optional[float],
+                        stuck_time_s: Optional[float]) -> NavigatorConfig:
+    """The run's NavigatorConfig (NavigatorConfig() for None) with simulate()'s two overrides applied."""
+    if nav_config is None:
+        nav_config = NavigatorConfig()
+    if not isinstance(nav_config, NavigatorConfig):
+        raise TypeError(f"nav_config must be a gridnav.NavigatorConfig, got {type(nav_config).__name__}")
+    overrides = {}
+    if inflation_m is not None:
+        overrides["inflation_m"] = check_real(inflation_m, "inflation_m", minimum=0.0)
+    if stuck_time_s is not None:
+        overrides["path_progress_time_s"] = check_real(stuck_time_s, "stuck_time_s", minimum=0.0, strict=True)
+    return dataclasses.replace(nav_config, **overrides) if overrides else nav_config
+
+
+def _result(out: dict, method: str, dt: float, turn_rate_threshold: float, record_obstacles: bool,
+            new_cells: np.ndarray) -> SimulationResult:
+    """The SimulationResult of a core simulate_navigation() run (lengths and turns from its trajectory)."""
     tr = out["trajectory"]
     steps_xy = np.diff(tr[:, :2], axis=0)
     length = float(np.hypot(steps_xy[:, 0], steps_xy[:, 1]).sum()) if len(tr) > 1 else 0.0
-    turning = float(np.degrees(np.abs(tr[1:, 4]).sum() * config.dt)) if len(tr) > 1 else 0.0
+    turning = float(np.degrees(np.abs(tr[1:, 4]).sum() * dt)) if len(tr) > 1 else 0.0
     paths = list(out["paths"])
     disc_arr = out["disc_log"] if record_obstacles else np.zeros((0, 0, 5))
     return SimulationResult(
