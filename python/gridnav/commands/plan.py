@@ -109,63 +109,20 @@ def _run(args) -> int:
     world = bool(args.world)
     start_xy = _parse_xy(args.start, "--start", world)
     goal_xy = _parse_xy(args.goal, "--goal", world)
-    planner = registry.make_planner(args.planner)
-    grid = _load(args)
-    costmap = _costmap(args, grid)
     for flag in ("clearance", "tolerance"):
         v = getattr(args, flag)
         if v is not None and not (v >= 0.0 and np.isfinite(v)):
             raise ValueError(f"--{flag} must be a finite number >= 0 (metres), got {v!r}")
-    start, s_where = _endpoint(grid, start_xy, world, "start")
-    _check_free(grid, costmap, start, s_where, "start")
-    goal, g_where = _endpoint(grid, goal_xy, world, "goal")
-    goal_requested = goal
-    snapped = None
+    if args.clearance is not None and not args.shortcut:
+        raise ValueError("--clearance applies with --shortcut only")
+    planner = registry.make_planner(args.planner)
+    grid = _load(args)
+    costmap = _costmap(args, grid)
     target = costmap if costmap is not None else grid
-    if args.tolerance:
-        snapped = snap_goal(target, start, goal, args.tolerance)
-        if snapped is None:
-            raise ValueError(f"goal {g_where}: no free cell reachable from the start within --tolerance "
-                             f"{args.tolerance:g} m")
-        goal = snapped
-    else:
-        _check_free(grid, costmap, goal, g_where, "goal")
+    start, goal, goal_requested = _endpoints(args, grid, costmap, start_xy, goal_xy, world)
     result = planner.plan(target, start, goal)
     path = np.asarray(result.path).reshape(-1, 2)
-    pts = result.path_world if len(path) else np.zeros((0, 2))
-    res = grid.resolution
-    out = {
-        "map": os.fspath(args.map),
-        "width": grid.width,
-        "height": grid.height,
-        "resolution": res,
-        "origin": list(grid.origin),
-        "origin_yaw": grid.origin_yaw,
-        "planner": args.planner,
-        "start": list(start),
-        "goal": list(goal),
-        "goal_requested": list(goal_requested),
-        "status": result.status.name,
-        "found": bool(result.found),
-        "message": result.message,
-        "cost_cells": float(result.cost),  # on a costmap: lengths weighted by 1 + cost_penalty * c / 252
-        "length_cells": float(result.length) if result.found else None,
-        "length_m": float(result.length_m) if result.found else None,
-        "nodes": int(result.nodes) if result.found else 0,
-        "turns": int(result.turns) if result.found else 0,
-        "expansions": int(result.expansions),
-        "time_s": float(result.time_s),
-        "path": path.tolist(),
-        "path_world": np.asarray(pts).tolist(),
-    }
-    if costmap is not None:
-        out["costmap"] = {"robot_radius_m": costmap.robot_radius, "inflation_radius_m": costmap.inflation_radius,
-                          "cost_scaling_factor": costmap.cost_scaling_factor,
-                          "cost_penalty": float(planner.params.cost_penalty) if hasattr(planner, "params") and
-                          hasattr(planner.params, "cost_penalty") else None,
-                          "cost_aware": bool(getattr(planner, "_cost_aware", False))}
-    if snapped is not None:
-        out["tolerance_m"] = float(args.tolerance)
+    out = _summary(args, grid, costmap, planner, result, path, start, goal, goal_requested)
     short = None
     if args.shortcut and result.found:
         clearance = args.clearance
@@ -173,16 +130,9 @@ def _run(args) -> int:
             clearance = costmap.robot_radius if costmap is not None else 0.0
         short = shortcut_path(target, path, clearance_m=clearance)
         sm = path_metrics(short)
-        out["shortcut"] = {
-            "clearance_m": float(clearance),
-            "length_m": float(sm.length * res),
-            "nodes": int(sm.nodes),
-            "turns": int(sm.turns),
-            "path": short.tolist(),
-            "path_world": grid.cells_to_world(short).tolist(),
-        }
-    elif args.clearance is not None and not args.shortcut:
-        raise ValueError("--clearance applies with --shortcut only")
+        out["shortcut"] = {"clearance_m": float(clearance), "length_m": float(sm.length * grid.resolution),
+                           "nodes": int(sm.nodes), "turns": int(sm.turns), "path": short.tolist(),
+                           "path_world": grid.cells_to_world(short).tolist()}
     if args.plot:
         _plot(args, grid, costmap, result, start, goal, out, short)
     if args.json:
@@ -191,6 +141,48 @@ def _run(args) -> int:
     else:
         _print(args, grid, costmap, result, start, goal, out, short)
     return 0 if result.found else 1
+
+
+def _endpoints(args, grid, costmap, start_xy, goal_xy, world):
+    """(start, goal, goal as asked) cells: both checked free (own status for inscribed space), the goal snapped
+    to the nearest reachable free cell within --tolerance when given."""
+    start, s_where = _endpoint(grid, start_xy, world, "start")
+    _check_free(grid, costmap, start, s_where, "start")
+    goal, g_where = _endpoint(grid, goal_xy, world, "goal")
+    if not args.tolerance:
+        _check_free(grid, costmap, goal, g_where, "goal")
+        return start, goal, goal
+    snapped = snap_goal(costmap if costmap is not None else grid, start, goal, args.tolerance)
+    if snapped is None:
+        raise ValueError(f"goal {g_where}: no free cell reachable from the start within --tolerance "
+                         f"{args.tolerance:g} m")
+    return start, snapped, goal
+
+
+def _summary(args, grid, costmap, planner, result, path, start, goal, goal_requested) -> dict:
+    """The --json document of a plan (also what the text output and the plot are drawn from)."""
+    found = bool(result.found)
+    out = {
+        "map": os.fspath(args.map), "width": grid.width, "height": grid.height, "resolution": grid.resolution,
+        "origin": list(grid.origin), "origin_yaw": grid.origin_yaw, "planner": args.planner,
+        "start": list(start), "goal": list(goal), "goal_requested": list(goal_requested),
+        "status": result.status.name, "found": found, "message": result.message,
+        "cost_cells": float(result.cost),  # on a costmap: lengths weighted by 1 + cost_penalty * c / 252
+        "length_cells": float(result.length) if found else None,
+        "length_m": float(result.length_m) if found else None,
+        "nodes": int(result.nodes) if found else 0, "turns": int(result.turns) if found else 0,
+        "expansions": int(result.expansions), "time_s": float(result.time_s), "path": path.tolist(),
+        "path_world": np.asarray(result.path_world if len(path) else np.zeros((0, 2))).tolist(),
+    }
+    if costmap is not None:
+        params = getattr(planner, "params", None)
+        out["costmap"] = {"robot_radius_m": costmap.robot_radius, "inflation_radius_m": costmap.inflation_radius,
+                          "cost_scaling_factor": costmap.cost_scaling_factor,
+                          "cost_penalty": float(params.cost_penalty) if hasattr(params, "cost_penalty") else None,
+                          "cost_aware": bool(getattr(planner, "_cost_aware", False))}
+    if args.tolerance:  # the goal may have been snapped
+        out["tolerance_m"] = float(args.tolerance)
+    return out
 
 
 def _plot(args, grid, costmap, result, start, goal, out, short) -> None:
