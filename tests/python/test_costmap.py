@@ -361,6 +361,33 @@ def test_cli_costmap_statuses_and_tolerance(maps_dir, capsys):
     assert rc == 2 and "--robot-radius" in err
 
 
+def test_cli_says_when_a_shortcut_cannot_keep_the_asked_clearance(maps_dir, capsys):
+    # The Willow Garage case: a path planned without a robot radius grazes the walls (0.05 m), so
+    # --clearance 0.3 cannot hold along it; the CLI says so. Planned with the robot radius it holds.
+    m = str(maps_dir / "ros/willow_garage/willow-2010-02-18-0.10.yaml")
+    ends = ["--world", "--start", "0.95,21.85", "--goal", "47.55,52.65", "--shortcut"]
+    rc = cli.main(["plan", m, *ends, "--clearance", "0.3", "--json"])
+    out, _ = capsys.readouterr()
+    res = json.loads(out)
+    assert rc == 0 and res["shortcut"]["clearance_kept"] is False
+    rc = cli.main(["plan", m, *ends, "--clearance", "0.3"])
+    out, _ = capsys.readouterr()
+    assert rc == 0 and "note: the planned path itself comes closer than 0.3 m" in out and "--robot-radius 0.3" in out
+    rc = cli.main(["plan", m, *ends, "--robot-radius", "0.105", "--inflation-radius", "0.3", "--json"])
+    out, _ = capsys.readouterr()
+    sc = json.loads(out)["shortcut"]
+    assert rc == 0 and sc["clearance_m"] == 0.105 and sc["clearance_kept"] is True
+    g = gridnav.load_map(m)
+    pts = np.asarray(sc["path_world"])
+    for a, b in zip(pts[:-1], pts[1:]):  # another computation: point clearances every 5 mm along each segment
+        for t in np.linspace(0.0, 1.0, max(2, int(np.hypot(*(b - a)) / 0.005) + 1)):
+            x, y = a + t * (b - a)
+            assert gridnav._core.clearance_exact(g, float(x), float(y), 1.0) >= 0.105 - 1e-9
+    rc = cli.main(["plan", m, "--world", "--start", "0.95,21.85", "--goal", "47.55,52.65", "--clearance", "0.3"])
+    _, err = capsys.readouterr()
+    assert rc == 2 and "--clearance applies with --shortcut only" in err
+
+
 def test_cli_image_without_yaml(maps_dir, tmp_path, capsys):
     rc = cli.main(["plan", str(maps_dir / "ros/turtlebot3_world/map.pgm"), "--start", "160,190", "--goal", "20,20"])
     _, err = capsys.readouterr()

@@ -130,7 +130,12 @@ def _run(args) -> int:
             clearance = costmap.robot_radius if costmap is not None else 0.0
         short = shortcut_path(target, path, clearance_m=clearance)
         sm = path_metrics(short)
-        out["shortcut"] = {"clearance_m": float(clearance), "length_m": float(sm.length * grid.resolution),
+        # A shortcut keeps min(clearance, what the planned path had): say whether the asked clearance holds.
+        cl_cells = float(clearance) / grid.resolution
+        kept = all(_core.segment_clear(grid, int(a[0]), int(a[1]), int(b[0]), int(b[1]), cl_cells)
+                   for a, b in zip(short[:-1], short[1:]))
+        out["shortcut"] = {"clearance_m": float(clearance), "clearance_kept": bool(kept),
+                           "length_m": float(sm.length * grid.resolution),
                            "nodes": int(sm.nodes), "turns": int(sm.turns), "path": short.tolist(),
                            "path_world": grid.cells_to_world(short).tolist()}
     if args.plot:
@@ -229,6 +234,10 @@ def _print(args, grid, costmap, result, start, goal, out, short) -> None:
         sc = out["shortcut"]
         print(f"  shortcut (clearance {sc['clearance_m']:g} m): length {sc['length_m']:.3f} m, {sc['nodes']} nodes, "
               f"{sc['turns']} turns")
+        if not sc["clearance_kept"]:
+            print(f"  note: the planned path itself comes closer than {sc['clearance_m']:g} m to obstacles and a shortcut "
+                  f"keeps at most the clearance the path had; plan with --robot-radius {sc['clearance_m']:g} (or more) "
+                  f"for a path that keeps it")
     if args.plot:
         print(f"wrote {args.plot}")
 
