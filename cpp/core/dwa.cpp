@@ -321,38 +321,7 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   // a 0.2 m robot) every pose would be undecided, so it is queried exactly at once, and the Lipschitz skipping
   // then works from exact values.
   exact_first_ = res_ >= 0.5 * exact_within_;
-  // Anchors: one row per yaw rate sample of this cycle (sized once for the config: no allocation per cycle).
-  anchor_rows_ = std::max(1, c.w_samples) + kMaxExtraSamples;
-  anchor_steps_ = c.steps();
-  if (anchors_.size() < static_cast<std::size_t>(anchor_rows_) * static_cast<std::size_t>(anchor_steps_))
-    anchors_.resize(static_cast<std::size_t>(anchor_rows_) * static_cast<std::size_t>(anchor_steps_));
-  if (anchor_w_.capacity() < static_cast<std::size_t>(anchor_rows_)) anchor_w_.reserve(static_cast<std::size_t>(anchor_rows_));
-  anchor_w_.clear();
-  anchor_last_ = -1;
   return true;
-}
-
-int ClearanceCritic::anchor_row(double w, int size) {
-  if (size > anchor_steps_) return -1;
-  const int n = static_cast<int>(anchor_w_.size());
-  // The Dwa scores v-major, w-minor: the next row, or the first, is the one (else a linear search).
-  const int guess = anchor_last_ + 1 < n ? anchor_last_ + 1 : 0;
-  int row = -1;
-  if (n > 0 && anchor_w_[static_cast<std::size_t>(guess)] == w) {
-    row = guess;
-  } else {
-    for (int i = 0; i < n && row < 0; ++i)
-      if (anchor_w_[static_cast<std::size_t>(i)] == w) row = i;
-  }
-  if (row < 0) {
-    if (n >= anchor_rows_) return -1;
-    anchor_w_.push_back(w);  // (capacity reserved in prepare)
-    Anchor* a = anchors_.data() + static_cast<std::size_t>(n) * static_cast<std::size_t>(anchor_steps_);
-    for (int k = 0; k < anchor_steps_; ++k) a[k] = Anchor{};
-    row = n;
-  }
-  anchor_last_ = row;
-  return row;
 }
 
 inline void ClearanceCritic::static_bounds(double x, double y, StaticBounds* b) const {
@@ -452,27 +421,6 @@ double ClearanceCritic::score(const TrajectoryView& t) {
     open_.resize(static_cast<std::size_t>(t.size));
   }
   StaticBounds* const bounds = bounds_.data();
-  // Bounds left at each pose by the last candidate with this w (neighbouring v: poses millimetres apart).
-  // They are read only where an exact query would be needed, and hold the answers of such queries.
-  const int arow = anchor_row(t.w, t.size);
-  Anchor* const anc =
-      arow >= 0 ? anchors_.data() + static_cast<std::size_t>(arow) * static_cast<std::size_t>(anchor_steps_) : nullptr;
-  // Lower bound of the static clearance at pose k from its anchor (1-Lipschitz; -1e300 without one); with `hi`,
-  // the upper bound too.
-  auto anchor_lo = [&](int k, double* hi) {
-    const Anchor& a = anc[k];
-    const double dx = t.poses[k].x - a.x, dy = t.poses[k].y - a.y;
-    const double dd = std::sqrt(dx * dx + dy * dy) + kMargin;
-    if (hi != nullptr) *hi = a.hi + dd;
-    return a.lo - dd;
-  };
-  // Records a query's answer e = min(S, below) at pose k: S itself when below `below`, else a lower bound of S.
-  auto record = [&](int k, double e, double below) {
-    if (anc == nullptr) return;
-    Anchor& a = anc[k];
-    if (e < below) a.lo = a.hi = e;
-    else if (e > a.lo) a.lo = e;
-  };
   int* const open = open_.data();  // poses whose static clearance is still undecided (lo < hi), in order
   int n_open = 0;
   int static_next = 0;
@@ -523,12 +471,6 @@ double ClearanceCritic::score(const TrajectoryView& t) {
     if (!sb.exact) {
       const double lip = s_last - (k - k_last) * step - kMargin;
       if (lip > sb.lo) sb.lo = lip;
-      if (anc != nullptr) {  // the anchor's bounds, widened by the distance to it
-        double ahi = 1e300;
-        const double alo = anchor_lo(k, &ahi);
-        if (alo > sb.lo) sb.lo = alo;
-        if (ahi < sb.hi) sb.hi = ahi;  // (<= 0: contact, certain)
-      }
       if (sb.lo <= 0.0 && sb.hi > 0.0) {
         const double e = exact_static(sb, kContactProbe);
         if (e < kContactProbe) {
@@ -548,7 +490,6 @@ double ClearanceCritic::score(const TrajectoryView& t) {
     } else {
       open[n_open++] = k;
     }
-    if (anc != nullptr) anc[k] = Anchor{x, y, sb.lo, sb.hi};  // at least as tight here as the old anchor
     if (sb.hi <= 0.0) {  // static contact (hi is exact wherever lo <= 0)
       // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
       if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
@@ -577,7 +518,6 @@ double ClearanceCritic::score(const TrajectoryView& t) {
   }
   if (first < 0) return cap - ub;
   const double s_first = exact_static(bounds[open[first]], ub);  // min(S, ub): a lower bound of S in any case
-  record(open[first], s_first, ub);
   ub = std::min(ub, s_first);
   for (int dir = -1; dir <= 1; dir += 2) {
     double s_prev = s_first;
@@ -588,7 +528,6 @@ double ClearanceCritic::score(const TrajectoryView& t) {
       const double lip = s_prev - std::abs(k - k_prev) * step - kMargin;
       if (std::max(sb.lo, lip) >= ub) continue;
       s_prev = exact_static(sb, ub);
-      record(k, s_prev, ub);
       k_prev = k;
       if (s_prev < ub) ub = s_prev;
     }

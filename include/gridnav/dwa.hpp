@@ -251,20 +251,6 @@ class ClearanceCritic : public TrajectoryCritic {
   std::vector<StaticBounds> bounds_;  // per pose of the candidate being scored (sized in prepare)
   std::vector<int> open_;             // poses whose static clearance is still only bounded
 
-  /// Bounds of static_clearance() at a point of an earlier candidate (lo <= value <= hi, metres; hi = 1e300 when
-  /// only a lower bound is known). Clearance is 1-Lipschitz, so they bound the value at any point p as
-  /// [lo - |p - (x, y)|, hi + |p - (x, y)|].
-  struct Anchor {
-    double x = 0.0, y = 0.0;           ///< world position, metres
-    double lo = -1e300, hi = 1e300;    ///< bounds there, metres
-  };
-  /// Row of the anchor table of the candidates with yaw rate w this cycle (per pose, the bounds the candidates
-  /// scored before left there), or -1 when there is no room: candidates with the same w and neighbouring v are
-  /// millimetres apart.
-  int anchor_row(double w, int size);
-  std::vector<double> anchor_w_;      // yaw rates that own an anchor row this cycle
-  std::vector<Anchor> anchors_;       // anchor rows, anchor_steps_ per yaw rate
-  int anchor_rows_ = 0, anchor_steps_ = 0, anchor_last_ = -1;
   std::vector<double> near_speed_;    // |velocity| of each near disc, m/s
   const double* field_ = nullptr;     // this cycle's constants of static_bounds()
   int grid_width_ = 0;
