@@ -5,7 +5,7 @@
 
 namespace gridnav {
 
-Status ExactClearance::compute(const Grid& grid, bool unknown_is_free) {
+Status ExactClearance::compute(const Grid& grid, bool unknown_is_free, bool candidate_lists) {
   if (grid.empty()) return Status::InvalidArgument;
   width_ = grid.width();
   height_ = grid.height();
@@ -45,7 +45,61 @@ Status ExactClearance::compute(const Grid& grid, bool unknown_is_free) {
       }
     }
   }
+  // Candidate lists are filled per cell on its first query (most cells are never queried).
+  if (candidate_lists) {
+    list_n_.assign(grid.size(), kUnfilled);
+    list_.resize(grid.size() * kListSize);
+  } else {
+    list_n_.clear();
+  }
   return Status::Success;
+}
+
+void ExactClearance::fill_list(int cx, int cy) const {
+  // All bounds are integers (squared cells), so the filter is exact: a column left out has a squared distance at
+  // least 1 above another column's or the border's everywhere in the cell, far beyond rounding.
+  constexpr long kReach2 = static_cast<long>(kListReach) * kListReach;
+  const int w = width_;
+  const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(w);
+  const std::size_t i = row + static_cast<std::size_t>(cx);
+  const std::uint16_t* up = up_.data() + row;
+  const std::uint16_t* down = down_.data() + row;
+  // Vertical gap of column x over the cell's rows: in [max(0, g - 1), g], g = min(up, down) (kNone: none).
+  auto gap = [&](int x) -> long { return static_cast<long>(std::min(up[x], down[x])); };
+  // 1. Smallest upper bound over the cell: the border's, the columns' (a column j away has one >= j^2).
+  long ub = std::min(std::min(cx + 1, w - cx), std::min(cy + 1, height_ - cy));
+  ub *= ub;
+  if (gap(cx) < kNone) ub = std::min(ub, gap(cx) * gap(cx));
+  for (int j = 1; static_cast<long>(j) * j < ub && j <= kListReach; ++j) {
+    for (int x : {cx + j, cx - j}) {
+      if (x < 0 || x >= w) continue;
+      const long g = gap(x);
+      if (g < kNone) ub = std::min(ub, static_cast<long>(j) * j + g * g);
+    }
+  }
+  if (ub > kReach2) {  // (a column beyond kListReach has an upper bound > kReach2: ub is final or too large)
+    list_n_[i] = kNoList;
+    return;
+  }
+  // 2. The columns whose lower bound ((j - 1)^2 + (g - 1)^2, each clamped at 0) is at most ub.
+  std::int8_t* out = list_.data() + i * kListSize;
+  int m = 0;
+  for (int j = 0; static_cast<long>(j > 0 ? j - 1 : 0) * (j > 0 ? j - 1 : 0) <= ub; ++j) {
+    for (int side = 0; side < (j == 0 ? 1 : 2); ++side) {
+      const int x = side == 0 ? cx + j : cx - j;
+      if (x < 0 || x >= w) continue;
+      const long g = gap(x);
+      if (g >= kNone) continue;
+      const long hx = j > 0 ? j - 1 : 0, vy = g > 0 ? g - 1 : 0;
+      if (hx * hx + vy * vy > ub) continue;
+      if (m == kListSize) {  // too many: this cell uses the scan
+        list_n_[i] = kNoList;
+        return;
+      }
+      out[m++] = static_cast<std::int8_t>(x - cx);
+    }
+  }
+  list_n_[i] = static_cast<std::uint8_t>(m);
 }
 
 double ExactClearance::clearance_cell(double qx, double qy, double max_m, double upper_m) const {
@@ -77,6 +131,24 @@ double ExactClearance::clearance_cell(double qx, double qy, double max_m, double
     return g > 0.0 ? g : 0.0;
   };
   double m2 = best_c * best_c;
+  const std::size_t cell = row + static_cast<std::size_t>(cx);
+  int m = list_n_.empty() ? kNoList : list_n_[cell];
+  if (m == kUnfilled) {
+    fill_list(cx, cy);
+    m = list_n_[cell];
+  }
+  if (m != kNoList) {
+    // Only the candidate columns (see fill_list), each with the scan's arithmetic below.
+    const std::int8_t* cand = list_.data() + cell * kListSize;
+    for (int j = 0; j < m; ++j) {
+      const int o = cand[j];
+      const double dy = vgap(cx + o);
+      const double dx = o > 0 ? static_cast<double>(o) - fx : (o < 0 ? fx + static_cast<double>(-o - 1) : 0.0);
+      const double d2 = o == 0 ? dy * dy : dx * dx + dy * dy;
+      m2 = d2 < m2 ? d2 : m2;
+    }
+    return (m2 < best_c * best_c ? std::sqrt(m2) : best_c) * res;
+  }
   {
     const double dy = vgap(cx);
     m2 = dy * dy < m2 ? dy * dy : m2;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "gridnav/distance_field.hpp"
@@ -115,4 +116,61 @@ TEST(ExactClearance, UnknownCellsFollowThePolicy) {
   EXPECT_DOUBLE_EQ(blocked.clearance_cell(3.5, 1.5, 5.0), 0.0);
   EXPECT_DOUBLE_EQ(open.clearance_cell(3.5, 1.5, 5.0), 1.5);  // only the border remains (row 1 of 3 rows)
   EXPECT_FALSE(open.matches(g, false));
+}
+
+TEST(ExactClearance, CandidateColumnsGiveTheScansValueToTheLastBit) {
+  // The candidate-column fast path (per cell, the columns that can hold the nearest square of some point in it)
+  // must return exactly what the full column scan returns (EXPECT_EQ on doubles: the DWA's scores and rejections
+  // are compared bit for bit), on random grids of every density, fine and coarse cells, solid blocks and long
+  // walls (many equidistant columns: lists overflow and fall back to the scan), at points on cell lines and
+  // corners, with caps and upper-bound hints, and after the grid changes.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int compared = 0, near = 0, listed = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int w = 5 + static_cast<int>(u(rng) * 70), h = 5 + static_cast<int>(u(rng) * 70);
+    const double res = trial % 3 == 0 ? 1.0 : (trial % 3 == 1 ? 0.05 : 0.01);
+    const double p_occ = trial % 4 == 0 ? 0.005 : (trial % 4 == 1 ? 0.03 : (trial % 4 == 2 ? 0.15 : 0.45));
+    Grid g = random_grid(&rng, w, h, res, p_occ, 0.02);
+    if (trial % 2 == 0) {  // pillars and a long wall
+      for (int b = 0; b < 3; ++b) {
+        const int bx = static_cast<int>(u(rng) * w), by = static_cast<int>(u(rng) * h);
+        for (int y = by; y < std::min(h, by + 6); ++y)
+          for (int x = bx; x < std::min(w, bx + 6); ++x) g.set(x, y, kOccupied);
+      }
+      const int wy = static_cast<int>(u(rng) * h);
+      for (int x = 0; x < w; ++x) g.set(x, wy, kOccupied);
+    }
+    for (bool unknown_is_free : {false, true}) {
+      for (int round = 0; round < 2; ++round) {
+        if (round == 1) g.set(static_cast<int>(u(rng) * w), static_cast<int>(u(rng) * h), kOccupied);
+        ExactClearance lists, scan;
+        ASSERT_EQ(lists.compute(g, unknown_is_free), Status::Success);
+        ASSERT_EQ(scan.compute(g, unknown_is_free, /*candidate_lists=*/false), Status::Success);
+        for (int i = 0; i < 600; ++i) {
+          double qx = u(rng) * w, qy = u(rng) * h;
+          if (i % 7 == 0) qx = std::floor(qx);
+          if (i % 11 == 0) qy = std::floor(qy);
+          if (i % 13 == 0) qx = std::nextafter(std::ceil(qx), 0.0);  // just below a cell line
+          const double max_m = (i % 5 == 0 ? 100.0 : 0.2 + u(rng) * 14.0) * res;
+          const double ref = scan.clearance_cell(qx, qy, 1e9);
+          const double upper = i % 3 == 0 ? 1e300 : ref * (1.0 + u(rng));  // a valid hint
+          const double want = scan.clearance_cell(qx, qy, max_m, upper);
+          const double got = lists.clearance_cell(qx, qy, max_m, upper);
+          ASSERT_EQ(got, want) << "trial " << trial << " q " << qx << "," << qy << " max " << max_m;
+          ASSERT_NEAR(got, std::min(clearance_exact_cell(g, qx, qy, max_m, unknown_is_free), max_m),
+                      1e-12 * std::max(1.0, got));
+          if (ref < 8.0 * res && ref > 0.0) {
+            ++near;
+            listed += lists.candidate_columns(static_cast<int>(qx), static_cast<int>(qy)) > 0;
+          }
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 30 * 2 * 2 * 600);
+  EXPECT_GT(near, compared / 4);
+  EXPECT_GT(listed, near * 3 / 4);  // the fast path is what was compared near obstacles
+  std::printf("compared %d, %d near obstacles, %d of them with candidate columns\n", compared, near, listed);
 }
