@@ -139,6 +139,54 @@ void rollout_rotated(const UnicycleState& s, double c0, double s0, double v, dou
     out[k] = Pose2{x, y, th};
   }
 }
+
+// What rollout_rotated() computes per step that depends on w and the start heading only, once per yaw rate sample:
+// turning, the increments (sin - sin_prev, cos - cos_prev) of the heading's sine / cosine; straight, the sine /
+// cosine before the step; and the headings. rollout_tabled() then repeats rollout_rotated()'s arithmetic for any v
+// (the same poses to the last bit, with about half the operations per pose).
+struct ArcTable {
+  double* a;   // turning: s1 - sn; straight: c
+  double* b;   // turning: c1 - c; straight: sn
+  double* th;  // heading after the step
+  bool straight;
+};
+void fill_arc_table(const UnicycleState& s, double c0, double s0, double w, double cd, double sd, double dt, int steps,
+                    ArcTable* t) {
+  double c = c0, sn = s0, th = s.theta;
+  const double dth = w * dt;
+  t->straight = std::fabs(dth) < 1e-9;
+  for (int k = 0; k < steps; ++k) {
+    const double c1 = c * cd - sn * sd, s1 = sn * cd + c * sd;
+    if (t->straight) {
+      t->a[k] = c;
+      t->b[k] = sn;
+    } else {
+      t->a[k] = s1 - sn;
+      t->b[k] = c1 - c;
+    }
+    c = c1;
+    sn = s1;
+    th += dth;
+    t->th[k] = th;
+  }
+}
+void rollout_tabled(const UnicycleState& s, double v, double w, double dt, int steps, const ArcTable& t, Pose2* out) {
+  double x = s.x, y = s.y;
+  if (t.straight) {
+    for (int k = 0; k < steps; ++k) {
+      x += v * dt * t.a[k];
+      y += v * dt * t.b[k];
+      out[k] = Pose2{x, y, t.th[k]};
+    }
+    return;
+  }
+  const double r = v / w;
+  for (int k = 0; k < steps; ++k) {
+    x += r * t.a[k];
+    y -= r * t.b[k];
+    out[k] = Pose2{x, y, t.th[k]};
+  }
+}
 }  // namespace
 
 void rollout(const UnicycleState& s, double v, double w, double dt, int steps, Pose2* out) {
@@ -676,6 +724,8 @@ Dwa::Dwa(const DwaConfig& config, bool optimized) : config_(config), optimized_(
   w_sin_.resize(static_cast<std::size_t>(nw));
   const int steps = config_.steps();
   poses_.resize(static_cast<std::size_t>(steps > 0 && steps < 100000 ? steps : 1));
+  arc_.resize(static_cast<std::size_t>(nw) * 3 * poses_.size());
+  arc_straight_.resize(static_cast<std::size_t>(nw));
   best_.reserve(poses_.size());
   raw_.resize(static_cast<std::size_t>(n) * 4);
   cand_v_.resize(static_cast<std::size_t>(n));
@@ -818,9 +868,17 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   }
   int scored = 0;
   const double c0 = std::cos(s.theta), s0 = std::sin(s.theta);  // shared by every rollout of this cycle
+  const std::size_t arc_stride = 3 * static_cast<std::size_t>(steps);
+  auto arc_table = [&](int iw) {
+    double* base = arc_.data() + static_cast<std::size_t>(iw) * arc_stride;
+    return ArcTable{base, base + steps, base + 2 * steps, arc_straight_[static_cast<std::size_t>(iw)] != 0};
+  };
   for (int iw = 0; iw < nw; ++iw) {
     w_cos_[iw] = std::cos(w_axis_[iw] * dt);
     w_sin_[iw] = std::sin(w_axis_[iw] * dt);
+    ArcTable t = arc_table(iw);
+    fill_arc_table(s, c0, s0, w_axis_[iw], w_cos_[iw], w_sin_[iw], dt, steps, &t);
+    arc_straight_[static_cast<std::size_t>(iw)] = t.straight ? 1 : 0;
   }
   for (int iv = 0; iv < nv; ++iv) {
     const double v = v_axis_[iv];
@@ -830,7 +888,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
       cand_v_[c] = v;
       cand_w_[c] = w;
       ok_[c] = 0;
-      rollout_rotated(s, c0, s0, v, w, w_cos_[iw], w_sin_[iw], dt, steps, poses_.data());
+      rollout_tabled(s, v, w, dt, steps, arc_table(iw), poses_.data());  // = rollout_rotated(), per w tabled
       TrajectoryView tv{v, w, dt, poses_.data(), steps};
       bool rejected = false;
       for (int j = 0; j < 4 && !rejected; ++j) {

@@ -362,6 +362,8 @@ class Dwa {
   std::vector<double> cand_v_, cand_w_;
   std::vector<double> v_axis_, w_axis_;  // window_samples() of this cycle
   std::vector<double> w_cos_, w_sin_;    // cos / sin of w dt per yaw rate sample
+  std::vector<double> arc_;              // per yaw rate sample: the rollout's per-step terms that depend on w only
+  std::vector<std::uint8_t> arc_straight_;  // per yaw rate sample: |w dt| < 1e-9 (straight rollout)
   std::vector<std::uint8_t> ok_;
   double sum_s_[4] = {0, 0, 0, 0};
   bool active_[4] = {false, false, false, false};
