@@ -8,6 +8,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 inline bool finite(double v) { return std::isfinite(v); }
 inline double wrap_angle(double a) {
+  // fmod(x, 2 pi) is x itself for |x| < 2 pi (exact): the usual case skips the library call, same bits.
+  const double x = a + kPi;
+  if (x >= 0.0 && x < 2.0 * kPi) return x - kPi;
+  if (x < 0.0 && x > -2.0 * kPi) return (x + 2.0 * kPi) - kPi;
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a < 0) a += 2.0 * kPi;
   return a - kPi;
