@@ -51,6 +51,10 @@ target_include_directories(gridnav_core PUBLIC
 target_compile_features(gridnav_core PUBLIC cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(gridnav_core PRIVATE -Wall -Wextra -fno-exceptions -fno-rtti)
+  # The exact clearance's two paths (candidate columns, column scan) must round alike on every target: no fused
+  # multiply-adds there (GCC contracts a * b + c by default where the CPU has FMA: aarch64, Cortex-M7).
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cpp/core/exact_clearance.cpp PROPERTIES
+                              COMPILE_OPTIONS -ffp-contract=off)
 endif()
 if(NOT GRIDNAV_CORE_ONLY)
   find_package(Eigen3 3.3 QUIET NO_MODULE)
