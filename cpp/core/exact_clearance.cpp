@@ -110,12 +110,7 @@ double ExactClearance::clearance_cell(double qx, double qy, double max_m, double
   double best = std::min(std::min(qx, W - qx), std::min(qy, H - qy)) * res;
   if (best > max_m) best = max_m;
   const double best_c = std::min(best / res, kMaxCells);
-  // Only columns whose horizontal gap is below the best distance known can hold a nearer square; a known
-  // upper bound narrows them further (slightly enlarged, so that a square at exactly that distance is still
-  // visited and the result is the square's computed distance).
-  const double lim = std::min(best_c, upper_m / res * (1.0 + 1e-12) + 1e-12);
   const int cx = static_cast<int>(qx), cy = static_cast<int>(qy);
-  const int reach = static_cast<int>(lim) + 1;  // columns cx - reach .. cx + reach can be within lim
   const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_);
   const std::uint16_t* up = up_.data() + row;
   const std::uint16_t* down = down_.data() + row;
@@ -143,12 +138,18 @@ double ExactClearance::clearance_cell(double qx, double qy, double max_m, double
     for (int j = 0; j < m; ++j) {
       const int o = cand[j];
       const double dy = vgap(cx + o);
+      // (o = 0: dx = 0 and 0 + dy^2 = dy^2 exactly, the scan's value for its own column)
       const double dx = o > 0 ? static_cast<double>(o) - fx : (o < 0 ? fx + static_cast<double>(-o - 1) : 0.0);
-      const double d2 = o == 0 ? dy * dy : dx * dx + dy * dy;
+      const double d2 = dx * dx + dy * dy;
       m2 = d2 < m2 ? d2 : m2;
     }
     return (m2 < best_c * best_c ? std::sqrt(m2) : best_c) * res;
   }
+  // Only columns whose horizontal gap is below the best distance known can hold a nearer square; a known
+  // upper bound narrows them further (slightly enlarged, so that a square at exactly that distance is still
+  // visited and the result is the square's computed distance).
+  const double lim = std::min(best_c, upper_m / res * (1.0 + 1e-12) + 1e-12);
+  const int reach = static_cast<int>(lim) + 1;  // columns cx - reach .. cx + reach can be within lim
   {
     const double dy = vgap(cx);
     m2 = dy * dy < m2 ? dy * dy : m2;
