@@ -556,6 +556,14 @@ TEST(DwaExactCollision, ChosenRolloutsNeverTouchObstaclesOnAFineMap) {
       const std::vector<Pose2>& best = dwa.best_trajectory();
       const TrajectoryView tv{cmd.v, cmd.w, c.dt, best.data(), static_cast<int>(best.size())};
       ASSERT_GE(reference_clearance_cost(g, c, {}, tv), 0.0) << "step " << steps;
+      // Dwa::step tables the per-step terms of each yaw rate; the chosen rollout equals rollout() bit for bit.
+      std::vector<Pose2> ref(best.size());
+      rollout(s, cmd.v, cmd.w, c.dt, static_cast<int>(ref.size()), ref.data());
+      for (std::size_t k = 0; k < ref.size(); ++k) {
+        ASSERT_EQ(best[k].x, ref[k].x) << "step " << steps << " pose " << k;
+        ASSERT_EQ(best[k].y, ref[k].y) << "step " << steps << " pose " << k;
+        ASSERT_EQ(best[k].theta, ref[k].theta) << "step " << steps << " pose " << k;
+      }
     }
     Pose2 p[1];
     rollout(s, cmd.v, cmd.w, c.dt, 1, p);
