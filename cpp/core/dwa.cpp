@@ -965,45 +965,65 @@ void Dwa::note_fallback(int c) {
   }
 }
 
+namespace {
+// The inputs step() accepts: finite state, goal, path and discs, a non-empty grid, consistent sizes.
+bool valid_step_inputs(const UnicycleState& s, Point2 goal, const Grid& grid, const Point2* path, int path_size,
+                       const MovingDisc* discs, int disc_count) {
+  if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || !finite(goal.x) ||
+      !finite(goal.y) || grid.empty() || path_size < 0 || disc_count < 0 || (path_size > 0 && path == nullptr) ||
+      (disc_count > 0 && discs == nullptr))
+    return false;
+  for (int i = 0; i < path_size; ++i)
+    if (!finite(path[i].x) || !finite(path[i].y)) return false;
+  for (int i = 0; i < disc_count; ++i) {
+    const MovingDisc& d = discs[i];
+    if (!finite(d.x) || !finite(d.y) || !finite(d.vx) || !finite(d.vy) || !finite(d.radius) || d.radius < 0.0)
+      return false;
+  }
+  return true;
+}
+
+// Braking (goal reached, or no admissible candidate): full deceleration ALONG THE CURRENT ARC. The last command
+// was admissible, i.e. the robot can stop on its arc before any contact (Fox et al. 1997), so scaling v and w
+// together (same curvature w / v) keeps that guarantee; braking w to 0 independently (as before) straightens the
+// path and can run the robot into the obstacle it was turning around. Turning in place (v = 0): w brakes at the
+// yaw acceleration limit.
+void brake_command(const UnicycleState& s, const DwaLimits& L, const VelocityWindow& win, double dt, DwaCommand* c) {
+  const double v = s.v > 0 ? std::max(0.0, s.v - L.max_accel * dt) : std::min(0.0, s.v + L.max_accel * dt);
+  double w;
+  if (std::fabs(s.v) > 1e-12)
+    w = s.w * (v / s.v);
+  else
+    w = s.w > 0 ? std::max(0.0, s.w - L.max_yaw_accel * dt) : std::min(0.0, s.w + L.max_yaw_accel * dt);
+  c->v = clampd(v, win.v_min, win.v_max);
+  c->w = clampd(w, win.w_min, win.w_max);
+}
+
+// The plain DWA's carrot: the path vertex `lookahead` metres along the path from the robot's projection.
+int carrot_index(const Point2* path, int path_size, Point2 pos, double lookahead) {
+  int seg = 0;
+  distance_to_polyline(pos, path, path_size, &seg);
+  int i = seg + 1 < path_size ? seg + 1 : path_size - 1;
+  // distance from the robot's projection to the next vertex counts toward the lookahead
+  double left = lookahead - std::hypot(path[i].x - pos.x, path[i].y - pos.y);
+  while (left > 0.0 && i + 1 < path_size) {
+    left -= std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
+    ++i;
+  }
+  return i;
+}
+}  // namespace
+
 Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Point2* path, int path_size,
                  const MovingDisc* discs, int disc_count, DwaCommand* out) {
   if (out == nullptr || !config_.validate().ok()) return Status::InvalidArgument;
   *out = DwaCommand();
-  if (!finite(s.x) || !finite(s.y) || !finite(s.theta) || !finite(s.v) || !finite(s.w) || !finite(goal.x) ||
-      !finite(goal.y) || grid.empty() || path_size < 0 || disc_count < 0 || (path_size > 0 && path == nullptr) ||
-      (disc_count > 0 && discs == nullptr))
-    return Status::InvalidArgument;
-  for (int i = 0; i < path_size; ++i)
-    if (!finite(path[i].x) || !finite(path[i].y)) return Status::InvalidArgument;
-  for (int i = 0; i < disc_count; ++i) {
-    const MovingDisc& d = discs[i];
-    if (!finite(d.x) || !finite(d.y) || !finite(d.vx) || !finite(d.vy) || !finite(d.radius) || d.radius < 0.0)
-      return Status::InvalidArgument;
-  }
+  if (!valid_step_inputs(s, goal, grid, path, path_size, discs, disc_count)) return Status::InvalidArgument;
   // 1. Distance field of the static map (recomputed only when the grid content changes).
   if (!field_.matches(grid, config_.unknown_is_free)) field_.compute(grid, config_.unknown_is_free);
   if (!exact_.matches(grid, config_.unknown_is_free)) exact_.compute(grid, config_.unknown_is_free);
-
-  const DwaLimits& L = config_.limits;
   const double dt = config_.dt;
-  const int steps = config_.steps();
-  const Point2 pos{s.x, s.y};
-  const VelocityWindow win = dynamic_window(s, L, dt);
-  // Braking (goal reached, or no admissible candidate): full deceleration ALONG THE CURRENT ARC. The last
-  // command was admissible, i.e. the robot can stop on its arc before any contact (Fox et al. 1997), so
-  // scaling v and w together (same curvature w / v) keeps that guarantee; braking w to 0 independently
-  // (as before) straightens the path and can run the robot into the obstacle it was turning around.
-  // Turning in place (v = 0): w brakes at the yaw acceleration limit.
-  auto brake = [&](DwaCommand* c) {
-    const double v = s.v > 0 ? std::max(0.0, s.v - L.max_accel * dt) : std::min(0.0, s.v + L.max_accel * dt);
-    double w;
-    if (std::fabs(s.v) > 1e-12)
-      w = s.w * (v / s.v);
-    else
-      w = s.w > 0 ? std::max(0.0, s.w - L.max_yaw_accel * dt) : std::min(0.0, s.w + L.max_yaw_accel * dt);
-    c->v = clampd(v, win.v_min, win.v_max);
-    c->w = clampd(w, win.w_min, win.w_max);
-  };
+  const VelocityWindow win = dynamic_window(s, config_.limits, dt);
 
   // 2. Heading target: the dynamic sub-goal (optimised), a carrot lookahead metres along the path (plain), or the goal.
   CriticContext ctx;
@@ -1018,6 +1038,7 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   ctx.disc_count = disc_count;
   ctx.config = &config_;
   ctx.exact = &exact_;
+  const Point2 pos{s.x, s.y};
   if (path_size >= 1) {
     if (optimized_) {
       int sg = 0;
@@ -1025,18 +1046,8 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
                                            config_.unknown_is_free, &sg, &exact_);
       out->subgoal_index = sg + 1;
     } else {
-      int seg = 0;
-      distance_to_polyline(pos, path, path_size, &seg);
-      double left = config_.lookahead;
-      int i = seg + 1 < path_size ? seg + 1 : path_size - 1;
-      // distance from the robot's projection to the next vertex counts toward the lookahead
-      left -= std::hypot(path[i].x - pos.x, path[i].y - pos.y);
-      while (left > 0.0 && i + 1 < path_size) {
-        left -= std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y);
-        ++i;
-      }
-      out->subgoal_index = i;
-      ctx.heading_target = path[i];
+      out->subgoal_index = carrot_index(path, path_size, pos, config_.lookahead);
+      ctx.heading_target = path[out->subgoal_index];
     }
   }
   out->heading_target = ctx.heading_target;
@@ -1054,8 +1065,9 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   if (std::hypot(goal.x - s.x, goal.y - s.y) <= config_.goal_tolerance) {
     out->goal_reached = true;
     out->feasible = true;
-    brake(out);
+    brake_command(s, config_.limits, win, dt, out);
     best_.clear();
+    last_n_ = 0;  // no candidates this cycle
     return Status::Success;
   }
 
@@ -1065,17 +1077,42 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
   velocity_.weight = config_.weights.velocity;
   velocity_.use_reversal_cost = optimized_;  // plain DWA: the textbook velocity term
   path_.weight = config_.weights.path;
-  bool active[4];
-  for (int j = 0; j < 3; ++j) active[j] = critics_[j]->prepare(ctx);
-  active[3] = optimized_ && critics_[3]->prepare(ctx);  // plain DWA has no path critic (nor its prepare cost)
+  for (int j = 0; j < 3; ++j) active_[j] = critics_[j]->prepare(ctx);
+  active_[3] = optimized_ && critics_[3]->prepare(ctx);  // plain DWA has no path critic (nor its prepare cost)
 
-  // 5. Sample the window (evenly spaced, plus 0 and the current command on each axis), roll out, score (no
-  //    allocation in this loop).
+  // 5. Sample, roll out and score every candidate; 6. pick the best (or the fallback, or brake).
+  score_candidates(s, win, out);
+  int best = -1;
+  if (out->scored > 0) {
+    best = best_candidate(&out->score);
+    out->feasible = true;
+  } else if (config_.disc_fallback && fallback_ >= 0) {
+    // Every candidate leads to a predicted disc contact, and braking waits for a disc that keeps coming: drive
+    // the one whose contact comes latest (it passed the static rule, so the robot can still stop on its arc).
+    best = fallback_;
+  }
+  if (best < 0) {
+    brake_command(s, config_.limits, win, dt, out);
+    best_.clear();
+    return Status::Success;
+  }
+  out->v = cand_v_[best];
+  out->w = cand_w_[best];
+  best_.resize(poses_.size());
+  rollout(s, out->v, out->w, dt, config_.steps(), best_.data());
+  return Status::Success;
+}
+
+void Dwa::score_candidates(const UnicycleState& s, const VelocityWindow& win, DwaCommand* out) {
+  // Evenly spaced samples plus 0 and the current command on each axis; no allocation in this loop.
+  const double dt = config_.dt;
+  const int steps = config_.steps();
   const int nv = window_samples(win.v_min, win.v_max, config_.v_samples, s.v, v_axis_.data());
   const int nw = window_samples(win.w_min, win.w_max, config_.w_samples, s.w, w_axis_.data());
-  const int n = nv * nw;
+  bool active[4];
   double bound[4], sum_s[4];
   for (int j = 0; j < 4; ++j) {
+    active[j] = active_[j];
     bound[j] = active[j] ? critics_[j]->cost_bound() : 0.0;
     sum_s[j] = 0.0;
   }
@@ -1105,20 +1142,15 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
       rollout_tabled(s, v, w, dt, steps, arc_table(iw), poses_.data());  // = rollout_rotated(), per w tabled
       TrajectoryView tv{v, w, dt, poses_.data(), steps};
       bool rejected = false;
-      for (int j = 0; j < 4 && !rejected; ++j) {
+      for (int j = 0; j < 4; ++j) {
         if (!active[j]) {
           raw_[c * 4 + j] = 0.0;
           continue;
         }
         const double cost = critics_[j]->score(tv);
         if (cost < 0.0 || !finite(cost)) {
+          tally_rejection(j, c, out);
           rejected = true;
-          const char* why = critics_[j]->reject_reason();
-          int r = 0;
-          while (r < out->n_reasons && out->rejections[r].reason != why) ++r;
-          if (r == out->n_reasons && r < DwaCommand::kMaxReasons) out->rejections[out->n_reasons++] = RejectTally{why, 0};
-          if (r < DwaCommand::kMaxReasons) ++out->rejections[r].count;
-          if (critics_[j] == &clearance_ && clearance_.last_rejection_braked()) note_fallback(c);
           break;
         }
         raw_[c * 4 + j] = cost;
@@ -1134,50 +1166,37 @@ Status Dwa::step(const UnicycleState& s, Point2 goal, const Grid& grid, const Po
       }
     }
   }
-  out->candidates = n;
+  out->candidates = nv * nw;
   out->scored = scored;
-  last_n_ = n;
-  for (int j = 0; j < 4; ++j) {
-    sum_s_[j] = sum_s[j];
-    active_[j] = active[j];
-  }
-  if (scored == 0) {
-    out->feasible = false;
-    if (config_.disc_fallback && fallback_ >= 0) {
-      // Every candidate leads to a predicted disc contact, and braking waits for a disc that keeps coming: drive
-      // the one whose contact comes latest (it passed the static rule, so the robot can still stop on its arc).
-      out->v = cand_v_[fallback_];
-      out->w = cand_w_[fallback_];
-      best_.resize(poses_.size());
-      rollout(s, out->v, out->w, dt, steps, best_.data());
-      return Status::Success;
-    }
-    brake(out);
-    best_.clear();
-    return Status::Success;
-  }
+  last_n_ = nv * nw;
+  for (int j = 0; j < 4; ++j) sum_s_[j] = sum_s[j];
+}
 
-  // 6. Normalise each critic over the admissible set, n = s / sum(s) (the paper's r; Fox et al. 1997),
-  //    weight, and pick the largest g.
-  double best_g = -1.0;
+void Dwa::tally_rejection(int j, int c, DwaCommand* out) {
+  const char* why = critics_[j]->reject_reason();
+  int r = 0;
+  while (r < out->n_reasons && out->rejections[r].reason != why) ++r;
+  if (r == out->n_reasons && r < DwaCommand::kMaxReasons) out->rejections[out->n_reasons++] = RejectTally{why, 0};
+  if (r < DwaCommand::kMaxReasons) ++out->rejections[r].count;
+  if (critics_[j] == &clearance_ && clearance_.last_rejection_braked()) note_fallback(c);
+}
+
+int Dwa::best_candidate(double* best_g) const {
+  // Normalise each critic over the admissible set, n = s / sum(s) (the paper's r; Fox et al. 1997), weight, and
+  // pick the largest g = sum_k weight_k n_k.
+  *best_g = -1.0;
   int best = -1;
-  for (int c = 0; c < n; ++c) {
+  for (int c = 0; c < last_n_; ++c) {
     if (!ok_[c]) continue;
     double g = 0.0;
     for (int j = 0; j < 4; ++j)
-      if (active[j] && sum_s[j] > 0.0) g += critics_[j]->weight * raw_[c * 4 + j] / sum_s[j];
-    if (g > best_g) {
-      best_g = g;
+      if (active_[j] && sum_s_[j] > 0.0) g += critics_[j]->weight * raw_[c * 4 + j] / sum_s_[j];
+    if (g > *best_g) {
+      *best_g = g;
       best = c;
     }
   }
-  out->feasible = true;
-  out->v = cand_v_[best];
-  out->w = cand_w_[best];
-  out->score = best_g;
-  best_.resize(poses_.size());
-  rollout(s, out->v, out->w, dt, steps, best_.data());
-  return Status::Success;
+  return best;
 }
 
 }  // namespace gridnav

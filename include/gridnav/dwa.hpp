@@ -413,6 +413,11 @@ class Dwa {
   std::vector<std::uint8_t> arc_straight_;  // per yaw rate sample: |w dt| < 1e-9 (straight rollout)
   std::vector<std::uint8_t> ok_;
   void note_fallback(int c);   // candidate c was rejected by the braked-stop test: keep it if its contact is latest
+  // step()'s parts: sample, roll out and score every candidate (fills cand_*, ok_, raw_, sum_s_, last_n_, the
+  // tallies and the fallback); count a rejection by critic j of candidate c; the admissible candidate of largest g.
+  void score_candidates(const UnicycleState& s, const VelocityWindow& win, DwaCommand* out);
+  void tally_rejection(int j, int c, DwaCommand* out);
+  int best_candidate(double* best_g) const;
   int fallback_ = -1;          // candidate for config.disc_fallback (latest disc contact), -1: none
   double fallback_time_ = 0.0, fallback_clearance_ = 0.0;
   double sum_s_[4] = {0, 0, 0, 0};
