@@ -218,3 +218,13 @@ def test_disc_and_swept_fields_are_checked_and_reach_the_core():
         gridnav.DWAConfig(swept_collision=1)
     with pytest.raises(TypeError, match="disc_fallback"):
         gridnav.DWAConfig(disc_fallback="yes")
+
+
+def test_candidate_table_is_the_last_cycles_even_when_the_goal_is_reached():
+    g = gridnav.Grid(np.zeros((40, 40), bool), resolution=0.5)
+    dwa = gridnav.DWA()
+    c = dwa.step((2, 2, 0, 0.1, 0), (15, 15), g)
+    assert c.candidates > 0 and dwa.candidate_table().shape == (c.candidates, 7)
+    c = dwa.step((15, 15, 0, 0.1, 0), (15, 15), g)  # at the goal: a braking command, no candidates sampled
+    assert c.goal_reached and c.candidates == 0 and dwa.candidate_table().shape == (0, 7)
+    assert len(dwa.best_trajectory()) == 0
