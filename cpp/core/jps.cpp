@@ -518,6 +518,365 @@ Status JpsPlanner::prepare(const Grid& grid) {
   return Status::Success;
 }
 
+namespace {
+using NodeState = JpsPlanner::NodeState;
+using HeapEntry = JpsPlanner::HeapEntry;
+
+// Search state: NodeState i of nodes_ (online) or of the 32-byte TableCell i (JPS+, beside its jump distances).
+template <bool kTable>
+constexpr std::size_t kNodeStride = kTable ? 2 : 1;
+
+/// The node being expanded and its goal direction, as the successor jumps read them.
+struct Expansion {
+  int x, y;          // padded cell of the node
+  double g;          // its cost from the start
+  int gdir;          // direction toward the goal ((gdx, gdy) != (0, 0): the goal is never expanded)
+  int agdx, agdy;    // |goal - node| per axis
+};
+
+/// One query of JpsPlanner::run<kTable>: the state the hot loop reads (bit copies, jump table, stamps, goal, the
+/// node being expanded) in one object on run()'s stack. Its member functions are small, defined here and used
+/// only by search(), so the compiler inlines all of them into it and keeps the state in registers, as it did
+/// when they were lambdas of one long run().
+template <bool kTable>
+struct Search {
+  Search(NodeState* nodes, const std::uint64_t* rows_in, const std::uint64_t* cols_in, const std::int16_t* table_in,
+         int rw_in, int cw_in, int pw_in, double q_in, Cell2 start, Cell2 goal, std::uint32_t search,
+         std::vector<HeapEntry>& heap_in, std::vector<HeapEntry>& stack_in)
+      : nodes0(nodes), rows(rows_in), cols(cols_in), table(table_in), rw(rw_in), cw(cw_in), pw(pw_in),
+        upw(static_cast<std::uint32_t>(pw_in)), div_pw(static_cast<std::uint32_t>(pw_in)), q(q_in), q1(q_in - 1.0),
+        off{1, -1, pw_in, -pw_in, pw_in + 1, pw_in - 1, -pw_in + 1, -pw_in - 1},
+        sxp(start.x + 1), syp(start.y + 1), tx(goal.x + 1), ty(goal.y + 1),
+        s(static_cast<std::uint32_t>(syp) * upw + static_cast<std::uint32_t>(sxp)),
+        t(static_cast<std::uint32_t>(ty) * upw + static_cast<std::uint32_t>(tx)),
+        open_stamp(2u * search), closed_stamp(2u * search + 1u), heap(heap_in), stack(stack_in) {}
+
+  NodeState& node(std::uint32_t i) const { return nodes0[static_cast<std::size_t>(i) * kNodeStride<kTable>]; }
+  // Octile distance to the goal with the quantised diagonal (consistent, exact in double).
+  double h(int x, int y) const {
+    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
+    return dx > dy ? dx + q1 * dy : dy + q1 * dx;
+  }
+  // Padded cell (px, py) is free (row-major bits).
+  bool free_at(int px, int py) const {
+    return (rows[static_cast<std::size_t>(py) * rw + (px >> 6)] >> (px & 63)) & 1u;
+  }
+  // JPS+ entry of cell idx in direction d: > 0 the next jump point, <= 0 a dead end.
+  int tab(std::uint32_t idx, int d) const {
+    const int v = table[static_cast<std::size_t>(idx) * 16u + static_cast<std::size_t>(d)];
+    if (static_cast<unsigned>(v + kMaxDirect) <= 2u * kMaxDirect) return v;
+    return table_chain(table, idx, d, off[d]);
+  }
+
+  // The members below are defined after the class with `inline`: like the lambdas they replace (and unlike a
+  // plain out-of-class definition) they then get GCC's larger inline budget, so relax() (with heap_push) is
+  // inlined at all its call sites; out of line it costs up to 5 % more instructions per query.
+  Status search(std::uint64_t max_exp, double tlimit, std::uint64_t& expansions);  // the pop / budget loop
+  unsigned successors(std::uint32_t parent, int x, int y) const;  // natural + forced directions, a bit set
+  bool expand(double g, std::uint32_t parent);                    // all jumps from `cur`; true at the goal
+  int jump_straight(int d, int x, int y, std::uint32_t idx) const;  // one straight jump (table or bits)
+  bool diagonal_table(int d, const Expansion& e);                   // JPS+ diagonal; true at the goal
+  template <int sx, int sy>
+  bool diagonal_online(const Expansion& e);                         // online diagonal walk; true at the goal
+  void relax(std::uint32_t qi, int x, int y, double ng);           // a jump point reached from `cur`
+  // The goal is reached from `cur` with cost ng: closed, never queued.
+  void reach_goal(double ng) {
+    NodeState& nt = node(t);
+    nt.g = ng;
+    nt.stamp = closed_stamp;
+    nt.parent = cur;
+  }
+
+  NodeState* const nodes0;
+  const std::uint64_t* const rows;
+  const std::uint64_t* const cols;
+  const std::int16_t* const table;  // JPS+: entry (i, d) at table[16 i + d]; online: null
+  const int rw, cw, pw;             // words per row of rows, per column of cols; padded width
+  const std::uint32_t upw;
+  const FastDiv div_pw;
+  const double q, q1;               // quantised diagonal cost, q - 1
+  const std::int32_t off[8];        // padded index step of each direction
+  const int sxp, syp, tx, ty;       // start and goal, padded
+  const std::uint32_t s, t;         // start and goal, padded indices
+  const std::uint32_t open_stamp, closed_stamp;
+  std::vector<HeapEntry>& heap;
+  std::vector<HeapEntry>& stack;
+  std::uint32_t cur = 0;  // the node being expanded
+  HeapKey bound{};        // a successor whose key is below it goes on the stack (kept sorted, best on top)
+};
+
+// 2. Pop the best entry, skip closed (stale) ones, check budgets, expand. The next entry is the better of the
+// stack's top and the heap's top, so the order is exactly the heap's (AStarPlanner's stack, round 2 of
+// docs/performance.md): successors with the parent's f and a larger g skip the heap's sifts. Success when the
+// goal is reached, BudgetExceeded, or NoPath when the open list runs dry.
+template <bool kTable>
+inline Status Search<kTable>::search(std::uint64_t max_exp, double tlimit, std::uint64_t& expansions) {
+  heap.clear();
+  stack.clear();
+  node(s).g = 0.0;
+  node(s).stamp = open_stamp;
+  node(s).parent = s;
+  heap_push(heap, {s, g_key(0.0), h(sxp, syp)});
+  // The clock only with a time limit (a short query costs about as much as two clock reads).
+  const auto t0 = tlimit > 0.0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+  while (!heap.empty() || !stack.empty()) {
+    HeapEntry e;
+    if (!stack.empty() && (heap.empty() || heap_key(stack.back()) < heap_key(heap.front()))) {
+      e = stack.back();
+      stack.pop_back();
+    } else {
+      e = heap_pop(heap);
+    }
+    NodeState& cn = node(e.index);
+    if (cn.stamp == closed_stamp) continue;
+    cn.stamp = closed_stamp;
+    if (e.index == t) return Status::Success;  // only when start == goal (else the goal is found by an expansion)
+    if (max_exp != 0 && expansions >= max_exp) return Status::BudgetExceeded;
+    if (tlimit > 0.0 && (expansions & 63u) == 63u &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit)
+      return Status::BudgetExceeded;
+    ++expansions;
+    cur = e.index;
+    bound = heap_key(e);
+    if (expand(cn.g, cn.parent)) return Status::Success;
+  }
+  return Status::NoPath;
+}
+
+// 3. Arrival direction (the last move of the diagonal-first segment from the parent) and the successor
+// directions of (x, y): natural plus forced, as a bit set over the eight directions (all eight at the start).
+template <bool kTable>
+inline unsigned Search<kTable>::successors(std::uint32_t parent, int x, int y) const {
+  if (cur == s) return 0xFFu;
+  const int py = static_cast<int>(div_pw(parent)), px = static_cast<int>(parent - static_cast<std::uint32_t>(py) * upw);
+  const int dx = x - px, dy = y - py, adx = std::abs(dx), ady = std::abs(dy);
+  if (adx == ady) {
+    const int d = dir_of(dx, dy);
+    return (1u << d) | (1u << kHori[d]) | (1u << kVert[d]);
+  }
+  unsigned succ;
+  if (adx > ady) {
+    const int sx = dx > 0 ? 1 : -1;
+    succ = 1u << (sx > 0 ? 0 : 1);
+    // sides y - 1 (north) and y + 1 (south): forced when free beside and blocked behind
+    if (free_at(x, y - 1) && !free_at(x - sx, y - 1)) succ |= (1u << 3) | (1u << (sx > 0 ? 6 : 7));
+    if (free_at(x, y + 1) && !free_at(x - sx, y + 1)) succ |= (1u << 2) | (1u << (sx > 0 ? 4 : 5));
+  } else {
+    const int sy = dy > 0 ? 1 : -1;
+    succ = 1u << (sy > 0 ? 2 : 3);
+    if (free_at(x + 1, y) && !free_at(x + 1, y - sy)) succ |= (1u << 0) | (1u << (sy > 0 ? 4 : 6));
+    if (free_at(x - 1, y) && !free_at(x - 1, y - sy)) succ |= (1u << 1) | (1u << (sy > 0 ? 5 : 7));
+  }
+  return succ;
+}
+
+// 4. Expands `cur` (cost g, reached from parent): jumps in every successor direction, the goal's direction first, since a ray that
+// reaches the goal ends the expansion and the search. True when the goal was reached.
+template <bool kTable>
+inline bool Search<kTable>::expand(double g, std::uint32_t parent) {
+  const int y = static_cast<int>(div_pw(cur)), x = static_cast<int>(cur - static_cast<std::uint32_t>(y) * upw);
+  const unsigned succ = successors(parent, x, y);
+  const int gdx = tx - x, gdy = ty - y;
+  const Expansion e{x, y, g, dir_of(gdx, gdy), std::abs(gdx), std::abs(gdy)};
+  unsigned order = succ;
+  bool first = (succ >> e.gdir) & 1u;
+  while (order != 0) {
+    int d;
+    if (first) {
+      d = e.gdir;
+      first = false;
+    } else {
+      d = ctz64(order);
+    }
+    order &= ~(1u << d);
+    if (d < 4) {
+      const int r = jump_straight(d, x, y, cur);
+      if (d == e.gdir && e.agdx + e.agdy <= std::abs(r)) {  // the goal is on this ray, not beyond its end
+        reach_goal(g + (e.agdx + e.agdy));
+        return true;
+      }
+      if (r > 0) relax(cur + static_cast<std::uint32_t>(off[d] * r), x + kDx[d] * r, y + kDy[d] * r, g + r);
+      continue;
+    }
+    if (kTable) {
+      if (diagonal_table(d, e)) return true;
+      continue;
+    }
+    // One instantiation per diagonal: the jump directions are constants.
+    bool done;
+    switch (d) {
+      case 4: done = diagonal_online<1, 1>(e); break;
+      case 5: done = diagonal_online<-1, 1>(e); break;
+      case 6: done = diagonal_online<1, -1>(e); break;
+      default: done = diagonal_online<-1, -1>(e); break;
+    }
+    if (done) return true;
+  }
+  return false;
+}
+
+// Straight jump from (x, y) = cell idx in straight direction d (0..3): > 0 a jump point, <= 0 a dead end. JPS+
+// reads the table; online jumps scan the row (E, W) or the column (S, N) bits 64 cells a step.
+template <bool kTable>
+inline int Search<kTable>::jump_straight(int d, int x, int y, std::uint32_t idx) const {
+  if (kTable) return tab(idx, d);
+  switch (d) {
+    case 0: {
+      const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
+      return jump_up(c - rw, c, c + rw, x);
+    }
+    case 1: {
+      const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
+      return jump_down(c - rw, c, c + rw, x);
+    }
+    case 2: {
+      const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
+      return jump_up(c - cw, c, c + cw, y);
+    }
+    default: {
+      const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
+      return jump_down(c - cw, c, c + cw, y);
+    }
+  }
+}
+
+// JPS+ diagonal d from the node: the diagonal jump points come from the table; at each, the two straight entries
+// give the successors. The goal test: when the diagonal reaches the cell level with the goal (m steps) and the
+// straight entry from there reaches the goal. True when the goal was reached.
+template <bool kTable>
+inline bool Search<kTable>::diagonal_table(int d, const Expansion& e) {
+  const int sx = kDx[d], sy = kDy[d], dh = kHori[d], dv = kVert[d];
+  const std::int32_t oh = off[dh], ov = off[dv];
+  const double g = e.g;
+  int m = d == e.gdir ? std::min(e.agdx, e.agdy) : 0;  // steps to the cell level with the goal (0: none)
+  int k = 0;
+  std::uint32_t idx = cur;
+  for (;;) {
+    const int v = tab(idx, d);
+    if (m > 0 && m <= k + (v > 0 ? v : -v)) {  // the diagonal reaches the cell level with the goal
+      const int rest = e.agdx + e.agdy - 2 * m;
+      const std::uint32_t im = cur + static_cast<std::uint32_t>(off[d] * m);
+      if (rest == 0 || rest <= std::abs(tab(im, e.agdx > e.agdy ? dh : dv))) {
+        reach_goal(g + m * q + rest);
+        return true;
+      }
+      m = 0;
+    }
+    if (v <= 0) return false;
+    k += v;
+    idx += static_cast<std::uint32_t>(static_cast<std::int64_t>(v) * off[d]);
+    const int cx = e.x + sx * k, cy = e.y + sy * k;
+    const double gk = g + k * q;
+    const int rh = tab(idx, dh);
+    if (rh > 0) relax(idx + static_cast<std::uint32_t>(oh * rh), cx + sx * rh, cy, gk + rh);
+    const int rv = tab(idx, dv);
+    if (rv > 0) relax(idx + static_cast<std::uint32_t>(ov * rv), cx, cy + sy * rv, gk + rv);
+  }
+}
+
+// Online diagonal (sx, sy) from the node: walk the diagonal cell by cell while the 2x2 block is free; two
+// straight jumps per cell. The row and column pointers move with the walk (no index arithmetic per step). True
+// when the goal was reached (on the goal's row or column, at the goal itself when both).
+template <bool kTable>
+template <int sx, int sy>
+inline bool Search<kTable>::diagonal_online(const Expansion& e) {
+  // Steps to the goal's row (goal ahead on it: agdy <= agdx) or column (agdx <= agdy); -1 when not this way.
+  const int d = dir_of(sx, sy);
+  const int krow = d == e.gdir && e.agdy <= e.agdx ? e.agdy : -1, kcol = d == e.gdir && e.agdx <= e.agdy ? e.agdx : -1;
+  int cx = e.x, cy = e.y, k = 0;
+  std::uint32_t idx = cur;
+  const std::uint64_t* rp = rows + static_cast<std::size_t>(e.y) * rw;  // row cy
+  const std::uint64_t* cp = cols + static_cast<std::size_t>(e.x) * cw;  // column cx
+  for (;;) {
+    // 2x2 block: (cx + sx, cy) in row cy; (cx, cy + sy) and (cx + sx, cy + sy) in the next row
+    const std::uint64_t* rn = rp + sy * rw;
+    const int lo = sx > 0 ? cx : cx - 1;  // the pair of bits lo, lo + 1 of the next row
+    std::uint64_t pair = rn[lo >> 6] >> (lo & 63);
+    if ((lo & 63) == 63) pair |= rn[(lo >> 6) + 1] << 1;
+    const int fx = cx + sx;
+    if ((pair & 3u) != 3u || !((rp[fx >> 6] >> (fx & 63)) & 1u)) return false;
+    cx += sx;
+    cy += sy;
+    ++k;
+    idx += static_cast<std::uint32_t>(sy * pw + sx);
+    rp = rn;
+    cp += sx * cw;
+    const double gk = e.g + k * q;
+    const int rh = sx > 0 ? jump_up(rp - rw, rp, rp + rw, cx) : jump_down(rp - rw, rp, rp + rw, cx);
+    const int rv = sy > 0 ? jump_up(cp - cw, cp, cp + cw, cy) : jump_down(cp - cw, cp, cp + cw, cy);
+    if (k == krow && e.agdx - k <= std::abs(rh)) {  // on the goal's row (the goal itself when agdx == k)
+      reach_goal(gk + (e.agdx - k));
+      return true;
+    }
+    if (k == kcol && e.agdy - k <= std::abs(rv)) {  // on the goal's column
+      reach_goal(gk + (e.agdy - k));
+      return true;
+    }
+    if (rh > 0) relax(idx + static_cast<std::uint32_t>(sx * rh), cx + sx * rh, cy, gk + rh);
+    if (rv > 0) relax(idx + static_cast<std::uint32_t>(sy * pw * rv), cx, cy + sy * rv, gk + rv);
+  }
+}
+
+// Relaxes the jump point qi = (x, y) reached from `cur` with cost ng. A successor better than the node being
+// expanded (same f, larger g) and than the stack's top goes on the stack, any other into the heap.
+template <bool kTable>
+inline void Search<kTable>::relax(std::uint32_t qi, int x, int y, double ng) {
+  NodeState& nq = node(qi);
+  if (nq.stamp == closed_stamp) return;  // consistent heuristic: a closed node is never improved
+  if (nq.stamp == open_stamp && ng >= nq.g) return;
+  nq.g = ng;
+  nq.stamp = open_stamp;
+  nq.parent = cur;
+  const HeapEntry ne{qi, g_key(ng), ng + h(x, y)};
+  const HeapKey kn = heap_key(ne);
+  if (kn < bound) {
+    stack.push_back(ne);
+    bound = kn;
+  } else {
+    heap_push(heap, ne);
+  }
+}
+}  // namespace
+
+// One query on prepared buffers: a new search number, the search (Search<kTable>), the result. Not inlined into
+// plan() (as when it was one long body): with both instantiations inlined there, GCC's growth limits leave
+// relax() out of line again (+4-5 % instructions per online query).
+template <bool kTable>
+GRIDNAV_JPS_NOINLINE void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
+  // 1. New search number: stamps from earlier searches read as "unvisited".
+  if (search_ >= (std::numeric_limits<std::uint32_t>::max() - 3u) / 2u) {
+    for (NodeState& ns : nodes_) ns.stamp = 0;
+    for (TableCell& c : tcells_) c.node.stamp = 0;
+    search_ = 0;
+  }
+  ++search_;
+  static_assert(!kTable || sizeof(TableCell) == kNodeStride<true> * sizeof(NodeState), "TableCell = NodeState + 8 x int16");
+  NodeState* const nodes0 = kTable ? &tcells_.data()->node : nodes_.data();
+  Search<kTable> sr(nodes0, rows_.data(), cols_.data(), kTable ? tcells_.data()->jump : nullptr, rw_, cw_, pw_,
+                    diag_cost_, start, goal, search_, heap_, stack_);
+  std::uint64_t expansions = 0;
+  out.status = sr.search(params_.max_expansions, params_.time_limit_s, expansions);
+  write_result(start, goal, expansions, nodes0, kNodeStride<kTable>, sr.s, sr.t, out);
+}
+
+// The result of a search: the path (write_path) on success, else the status's message.
+void JpsPlanner::write_result(Cell2 start, Cell2 goal, std::uint64_t expansions, const NodeState* nodes, std::size_t stride,
+                              std::uint32_t s, std::uint32_t t, PlanResult& out) {
+  out.expansions = expansions;
+  if (out.status == Status::Success) {
+    write_path(nodes, stride, s, t, out);
+    return;
+  }
+  char buf[200];
+  if (out.status == Status::NoPath)
+    std::snprintf(buf, sizeof buf, "no path from (%d, %d) to (%d, %d): the goal is not reachable (%llu nodes expanded)",
+                  int(start.x), int(start.y), int(goal.x), int(goal.y), static_cast<unsigned long long>(expansions));
+  else
+    std::snprintf(buf, sizeof buf, "search budget exceeded after %llu expansions",
+                  static_cast<unsigned long long>(expansions));
+  out.message = buf;
+}
+
 PlanResult JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
   PlanResult r;
   plan(grid, start, goal, r);
@@ -561,294 +920,6 @@ void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   else
     run<false>(start, goal, out);
   finish();
-}
-
-template <bool kTable>
-void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
-  // 1. New search number: stamps from earlier searches read as "unvisited".
-  if (search_ >= (std::numeric_limits<std::uint32_t>::max() - 3u) / 2u) {
-    for (NodeState& ns : nodes_) ns.stamp = 0;
-    for (TableCell& c : tcells_) c.node.stamp = 0;
-    search_ = 0;
-  }
-  ++search_;
-  const std::uint32_t open_stamp = 2u * search_, closed_stamp = 2u * search_ + 1u;
-  const int pw = pw_;
-  const std::uint32_t upw = static_cast<std::uint32_t>(pw);
-  const int sxp = start.x + 1, syp = start.y + 1, tx = goal.x + 1, ty = goal.y + 1;
-  const std::uint32_t s = static_cast<std::uint32_t>(syp) * upw + static_cast<std::uint32_t>(sxp);
-  const std::uint32_t t = static_cast<std::uint32_t>(ty) * upw + static_cast<std::uint32_t>(tx);
-  // Search state: NodeState i of nodes_ (online) or of the 32-byte TableCell i (JPS+, beside its jump distances).
-  constexpr std::size_t kNodeStride = kTable ? sizeof(TableCell) / sizeof(NodeState) : 1;
-  static_assert(!kTable || sizeof(TableCell) == 2 * sizeof(NodeState), "TableCell = NodeState + 8 x int16");
-  NodeState* const nodes0 = kTable ? &tcells_.data()->node : nodes_.data();
-  auto node = [nodes0](std::uint32_t i) -> NodeState& { return nodes0[static_cast<std::size_t>(i) * kNodeStride]; };
-  const std::uint64_t* rows = rows_.data();
-  const std::uint64_t* cols = cols_.data();
-  const std::int16_t* table = kTable ? tcells_.data()->jump : nullptr;  // entry (i, d) at table[16 i + d]
-  const int rw = rw_, cw = cw_;
-  const double q = diag_cost_, q1 = diag_cost_ - 1.0;
-  const std::int32_t off[8] = {1, -1, pw, -pw, pw + 1, pw - 1, -pw + 1, -pw - 1};
-  auto hfun = [tx, ty, q1](int x, int y) {
-    const int dx = std::abs(x - tx), dy = std::abs(y - ty);
-    return dx > dy ? dx + q1 * dy : dy + q1 * dx;
-  };
-  auto fr = [rows, rw](int px, int py) -> bool {
-    return (rows[static_cast<std::size_t>(py) * rw + (px >> 6)] >> (px & 63)) & 1u;
-  };
-  // JPS+ entry of cell idx in direction d: > 0 the next jump point, <= 0 a dead end.
-  auto tab = [table, &off](std::uint32_t idx, int d) -> int {
-    const int v = table[static_cast<std::size_t>(idx) * 16u + static_cast<std::size_t>(d)];
-    if (static_cast<unsigned>(v + kMaxDirect) <= 2u * kMaxDirect) return v;
-    return table_chain(table, idx, d, off[d]);
-  };
-  // Straight jump from (x, y) = cell idx in straight direction d: > 0 a jump point, <= 0 a dead end.
-  auto jump_straight = [&](int d, int x, int y, std::uint32_t idx) -> int {
-    if (kTable) return tab(idx, d);
-    switch (d) {
-      case 0: {
-        const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
-        return jump_up(c - rw, c, c + rw, x);
-      }
-      case 1: {
-        const std::uint64_t* c = rows + static_cast<std::size_t>(y) * rw;
-        return jump_down(c - rw, c, c + rw, x);
-      }
-      case 2: {
-        const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
-        return jump_up(c - cw, c, c + cw, y);
-      }
-      default: {
-        const std::uint64_t* c = cols + static_cast<std::size_t>(x) * cw;
-        return jump_down(c - cw, c, c + cw, y);
-      }
-    }
-  };
-
-  heap_.clear();
-  stack_.clear();
-  node(s).g = 0.0;
-  node(s).stamp = open_stamp;
-  node(s).parent = s;
-  heap_push(heap_, {s, g_key(0.0), hfun(sxp, syp)});
-  const std::uint64_t max_exp = params_.max_expansions;
-  const double tlimit = params_.time_limit_s;
-  // The clock only with a time limit (a short query costs about as much as two clock reads).
-  const auto t0 = tlimit > 0.0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
-  const FastDiv div_pw(upw);
-  std::uint64_t expansions = 0;
-  bool reached = false;
-  std::uint32_t cur = 0;  // the node being expanded
-  HeapKey bound{};        // a successor whose key is below it goes on the stack (kept sorted, best on top)
-  // Relaxes the jump point qi = (x, y) reached from `cur` with cost ng.
-  auto relax = [&](std::uint32_t qi, int x, int y, double ng) {
-    NodeState& nq = node(qi);
-    if (nq.stamp == closed_stamp) return;  // consistent heuristic: a closed node is never improved
-    if (nq.stamp == open_stamp && ng >= nq.g) return;
-    nq.g = ng;
-    nq.stamp = open_stamp;
-    nq.parent = cur;
-    const HeapEntry ne{qi, g_key(ng), ng + hfun(x, y)};
-    const HeapKey kn = heap_key(ne);
-    if (kn < bound) {  // better than the node being expanded (same f, larger g) and than the stack's top
-      stack_.push_back(ne);
-      bound = kn;
-    } else {
-      heap_push(heap_, ne);
-    }
-  };
-  auto reach_goal = [&](double ng) {
-    NodeState& nt = node(t);
-    nt.g = ng;
-    nt.stamp = closed_stamp;
-    nt.parent = cur;
-    reached = true;
-  };
-
-  // 2. Pop the best entry, skip closed (stale) ones, check budgets, expand. The next entry is the better of the
-  // stack's top and the heap's top, so the order is exactly the heap's (AStarPlanner's stack, round 2 of
-  // docs/performance.md): successors with the parent's f and a larger g skip the heap's sifts.
-  while (!heap_.empty() || !stack_.empty()) {
-    HeapEntry e;
-    if (!stack_.empty() && (heap_.empty() || heap_key(stack_.back()) < heap_key(heap_.front()))) {
-      e = stack_.back();
-      stack_.pop_back();
-    } else {
-      e = heap_pop(heap_);
-    }
-    NodeState& cn = node(e.index);
-    if (cn.stamp == closed_stamp) continue;
-    cn.stamp = closed_stamp;
-    if (e.index == t) {  // only when start == goal (otherwise the goal is found during an expansion)
-      reached = true;
-      break;
-    }
-    if (max_exp != 0 && expansions >= max_exp) {
-      out.status = Status::BudgetExceeded;
-      break;
-    }
-    if (tlimit > 0.0 && (expansions & 63u) == 63u &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit) {
-      out.status = Status::BudgetExceeded;
-      break;
-    }
-    ++expansions;
-    cur = e.index;
-    bound = heap_key(e);
-    const double g = cn.g;
-    const int y = static_cast<int>(div_pw(cur)), x = static_cast<int>(cur - static_cast<std::uint32_t>(y) * upw);
-    // 3. Arrival direction (the last move of the diagonal-first segment from the parent) and the successor
-    // directions: natural plus forced.
-    unsigned succ;
-    if (cur == s) {
-      succ = 0xFFu;
-    } else {
-      const std::uint32_t pi = cn.parent;
-      const int py = static_cast<int>(div_pw(pi)), px = static_cast<int>(pi - static_cast<std::uint32_t>(py) * upw);
-      const int dx = x - px, dy = y - py, adx = std::abs(dx), ady = std::abs(dy);
-      if (adx == ady) {
-        const int d = dir_of(dx, dy);
-        succ = (1u << d) | (1u << kHori[d]) | (1u << kVert[d]);
-      } else if (adx > ady) {
-        const int sx = dx > 0 ? 1 : -1;
-        succ = 1u << (sx > 0 ? 0 : 1);
-        // sides y - 1 (north) and y + 1 (south): forced when free beside and blocked behind
-        if (fr(x, y - 1) && !fr(x - sx, y - 1)) succ |= (1u << 3) | (1u << (sx > 0 ? 6 : 7));
-        if (fr(x, y + 1) && !fr(x - sx, y + 1)) succ |= (1u << 2) | (1u << (sx > 0 ? 4 : 5));
-      } else {
-        const int sy = dy > 0 ? 1 : -1;
-        succ = 1u << (sy > 0 ? 2 : 3);
-        if (fr(x + 1, y) && !fr(x + 1, y - sy)) succ |= (1u << 0) | (1u << (sy > 0 ? 4 : 6));
-        if (fr(x - 1, y) && !fr(x - 1, y - sy)) succ |= (1u << 1) | (1u << (sy > 0 ? 5 : 7));
-      }
-    }
-    // The goal's direction first: if a ray reaches the goal, the expansion (and the search) ends there.
-    const int gdx = tx - x, gdy = ty - y, agdx = std::abs(gdx), agdy = std::abs(gdy);
-    const int gdir = dir_of(gdx, gdy);  // (gdx, gdy) != (0, 0): the goal is never expanded
-    unsigned order = succ;
-    bool first = (succ >> gdir) & 1u;
-    // 4. Jumps in every successor direction.
-    while (order != 0) {
-      int d;
-      if (first) {
-        d = gdir;
-        first = false;
-      } else {
-        d = ctz64(order);
-      }
-      order &= ~(1u << d);
-      if (d < 4) {
-        const int r = jump_straight(d, x, y, cur);
-        if (d == gdir && agdx + agdy <= std::abs(r)) {  // the goal is on this ray, not beyond its end
-          reach_goal(g + (agdx + agdy));
-          break;
-        }
-        if (r > 0) relax(cur + static_cast<std::uint32_t>(off[d] * r), x + kDx[d] * r, y + kDy[d] * r, g + r);
-        continue;
-      }
-      const int sx = kDx[d], sy = kDy[d], dh = kHori[d], dv = kVert[d];
-      const std::int32_t oh = off[dh], ov = off[dv];
-      if (kTable) {
-        // Diagonal jump points from the table; at each, the two straight entries give the successors.
-        int m = d == gdir ? std::min(agdx, agdy) : 0;  // steps to the cell level with the goal (0: none)
-        int k = 0;
-        std::uint32_t idx = cur;
-        bool done = false;
-        for (;;) {
-          const int v = tab(idx, d);
-          if (m > 0 && m <= k + (v > 0 ? v : -v)) {  // the diagonal reaches the cell level with the goal
-            const int rest = agdx + agdy - 2 * m;
-            const std::uint32_t im = cur + static_cast<std::uint32_t>(off[d] * m);
-            if (rest == 0 || rest <= std::abs(tab(im, agdx > agdy ? dh : dv))) {
-              reach_goal(g + m * q + rest);
-              done = true;
-              break;
-            }
-            m = 0;
-          }
-          if (v <= 0) break;
-          k += v;
-          idx += static_cast<std::uint32_t>(static_cast<std::int64_t>(v) * off[d]);
-          const int cx = x + sx * k, cy = y + sy * k;
-          const double gk = g + k * q;
-          const int rh = tab(idx, dh);
-          if (rh > 0) relax(idx + static_cast<std::uint32_t>(oh * rh), cx + sx * rh, cy, gk + rh);
-          const int rv = tab(idx, dv);
-          if (rv > 0) relax(idx + static_cast<std::uint32_t>(ov * rv), cx, cy + sy * rv, gk + rv);
-        }
-        if (done) break;
-        continue;
-      }
-      // Online: walk the diagonal cell by cell while the 2x2 block is free; two straight jumps per cell.
-      // Steps to the goal's row (goal ahead on it: agdy <= agdx) or column (agdx <= agdy); -1 when not this way.
-      const int krow = d == gdir && agdy <= agdx ? agdy : -1, kcol = d == gdir && agdx <= agdy ? agdx : -1;
-      bool done = false;
-      // One instantiation per diagonal: the jump directions are constants, the row and column pointers move
-      // with the walk (no index arithmetic per step).
-      auto walk = [&](auto sx_c, auto sy_c) {
-        constexpr int sx = decltype(sx_c)::value, sy = decltype(sy_c)::value;
-        int cx = x, cy = y, k = 0;
-        std::uint32_t idx = cur;
-        const std::uint64_t* rp = rows + static_cast<std::size_t>(y) * rw;  // row cy
-        const std::uint64_t* cp = cols + static_cast<std::size_t>(x) * cw;  // column cx
-        for (;;) {
-          // 2x2 block: (cx + sx, cy) in row cy; (cx, cy + sy) and (cx + sx, cy + sy) in the next row
-          const std::uint64_t* rn = rp + sy * rw;
-          const int lo = sx > 0 ? cx : cx - 1;  // the pair of bits lo, lo + 1 of the next row
-          std::uint64_t pair = rn[lo >> 6] >> (lo & 63);
-          if ((lo & 63) == 63) pair |= rn[(lo >> 6) + 1] << 1;
-          const int fx = cx + sx;
-          if ((pair & 3u) != 3u || !((rp[fx >> 6] >> (fx & 63)) & 1u)) break;
-          cx += sx;
-          cy += sy;
-          ++k;
-          idx += static_cast<std::uint32_t>(sy * pw + sx);
-          rp = rn;
-          cp += sx * cw;
-          const double gk = g + k * q;
-          const int rh = sx > 0 ? jump_up(rp - rw, rp, rp + rw, cx) : jump_down(rp - rw, rp, rp + rw, cx);
-          const int rv = sy > 0 ? jump_up(cp - cw, cp, cp + cw, cy) : jump_down(cp - cw, cp, cp + cw, cy);
-          if (k == krow && agdx - k <= std::abs(rh)) {  // on the goal's row (the goal itself when agdx == k)
-            reach_goal(gk + (agdx - k));
-            done = true;
-            return;
-          }
-          if (k == kcol && agdy - k <= std::abs(rv)) {  // on the goal's column
-            reach_goal(gk + (agdy - k));
-            done = true;
-            return;
-          }
-          if (rh > 0) relax(idx + static_cast<std::uint32_t>(sx * rh), cx + sx * rh, cy, gk + rh);
-          if (rv > 0) relax(idx + static_cast<std::uint32_t>(sy * pw * rv), cx, cy + sy * rv, gk + rv);
-        }
-      };
-      using P = std::integral_constant<int, 1>;
-      using M = std::integral_constant<int, -1>;
-      switch (d) {
-        case 4: walk(P{}, P{}); break;
-        case 5: walk(M{}, P{}); break;
-        case 6: walk(P{}, M{}); break;
-        default: walk(M{}, M{}); break;
-      }
-      if (done) break;
-    }
-    if (reached) break;
-  }
-  out.expansions = expansions;
-  if (!reached) {
-    if (out.status != Status::BudgetExceeded) out.status = Status::NoPath;
-    char buf[200];
-    if (out.status == Status::NoPath)
-      std::snprintf(buf, sizeof buf, "no path from (%d, %d) to (%d, %d): the goal is not reachable (%llu nodes expanded)",
-                    int(start.x), int(start.y), int(goal.x), int(goal.y), static_cast<unsigned long long>(expansions));
-    else
-      std::snprintf(buf, sizeof buf, "search budget exceeded after %llu expansions",
-                    static_cast<unsigned long long>(expansions));
-    out.message = buf;
-    return;
-  }
-  out.status = Status::Success;
-  write_path(nodes0, kNodeStride, s, t, out);
 }
 
 void JpsPlanner::write_path(const NodeState* nodes, std::size_t stride, std::uint32_t s, std::uint32_t t,

@@ -90,8 +90,11 @@ class JpsPlanner {
     std::int16_t jump[8];  // signed jump distance per direction (see jps.cpp)
   };
   template <bool kTable>
-  void run(Cell2 start, Cell2 goal, PlanResult& out);
+  void run(Cell2 start, Cell2 goal, PlanResult& out);  // one query (jps.cpp's Search<kTable>), then write_result
   static bool fits(const Grid& grid);
+  // out.expansions and, on success, the path (write_path); otherwise the NoPath / BudgetExceeded message.
+  void write_result(Cell2 start, Cell2 goal, std::uint64_t expansions, const NodeState* nodes, std::size_t stride,
+                    std::uint32_t s, std::uint32_t t, PlanResult& out);
   void write_path(const NodeState* nodes, std::size_t stride, std::uint32_t s, std::uint32_t t, PlanResult& out);
   void build_bits(const Grid& grid);
   void build_table();
