@@ -210,6 +210,9 @@ TEST(Jps, Statuses) {
     EXPECT_TRUE(np.path.empty());
     EXPECT_NE(np.message.find("no path"), std::string::npos);
     EXPECT_GT(np.expansions, 0u);
+    // The whole message (written after the search by write_result), with the expansions it reports.
+    EXPECT_EQ(np.message, "no path from (0, 0) to (2, 2): the goal is not reachable (" + std::to_string(np.expansions) +
+                              " nodes expanded)");
     const PlanResult same = p.plan(g, {0, 0}, {0, 0});
     ASSERT_TRUE(same.found());
     EXPECT_EQ(same.path.size(), 1u);
