@@ -536,8 +536,8 @@ struct Expansion {
 
 /// One query of JpsPlanner::run<kTable>: the state the hot loop reads (bit copies, jump table, stamps, goal, the
 /// node being expanded) in one object on run()'s stack. Its member functions are small, defined here and used
-/// only by search(), so the compiler inlines all of them into it and keeps the state in registers, as it did
-/// when they were lambdas of one long run().
+/// only by run()'s loop, so the compiler inlines them into it and keeps the state in registers, as it did when
+/// they were lambdas of one long run().
 template <bool kTable>
 struct Search {
   Search(NodeState* nodes, const std::uint64_t* rows_in, const std::uint64_t* cols_in, const std::int16_t* table_in,
@@ -571,7 +571,6 @@ struct Search {
   // The members below are defined after the class with `inline`: like the lambdas they replace (and unlike a
   // plain out-of-class definition) they then get GCC's larger inline budget, so relax() (with heap_push) is
   // inlined at all its call sites; out of line it costs up to 5 % more instructions per query.
-  Status search(std::uint64_t max_exp, double tlimit, std::uint64_t& expansions);  // the pop / budget loop
   unsigned successors(std::uint32_t parent, int x, int y) const;  // natural + forced directions, a bit set
   bool expand(double g, std::uint32_t parent);                    // all jumps from `cur`; true at the goal
   int jump_straight(int d, int x, int y, std::uint32_t idx) const;  // one straight jump (table or bits)
@@ -604,44 +603,6 @@ struct Search {
   std::uint32_t cur = 0;  // the node being expanded
   HeapKey bound{};        // a successor whose key is below it goes on the stack (kept sorted, best on top)
 };
-
-// 2. Pop the best entry, skip closed (stale) ones, check budgets, expand. The next entry is the better of the
-// stack's top and the heap's top, so the order is exactly the heap's (AStarPlanner's stack, round 2 of
-// docs/performance.md): successors with the parent's f and a larger g skip the heap's sifts. Success when the
-// goal is reached, BudgetExceeded, or NoPath when the open list runs dry.
-template <bool kTable>
-inline Status Search<kTable>::search(std::uint64_t max_exp, double tlimit, std::uint64_t& expansions) {
-  heap.clear();
-  stack.clear();
-  node(s).g = 0.0;
-  node(s).stamp = open_stamp;
-  node(s).parent = s;
-  heap_push(heap, {s, g_key(0.0), h(sxp, syp)});
-  // The clock only with a time limit (a short query costs about as much as two clock reads).
-  const auto t0 = tlimit > 0.0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
-  while (!heap.empty() || !stack.empty()) {
-    HeapEntry e;
-    if (!stack.empty() && (heap.empty() || heap_key(stack.back()) < heap_key(heap.front()))) {
-      e = stack.back();
-      stack.pop_back();
-    } else {
-      e = heap_pop(heap);
-    }
-    NodeState& cn = node(e.index);
-    if (cn.stamp == closed_stamp) continue;
-    cn.stamp = closed_stamp;
-    if (e.index == t) return Status::Success;  // only when start == goal (else the goal is found by an expansion)
-    if (max_exp != 0 && expansions >= max_exp) return Status::BudgetExceeded;
-    if (tlimit > 0.0 && (expansions & 63u) == 63u &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit)
-      return Status::BudgetExceeded;
-    ++expansions;
-    cur = e.index;
-    bound = heap_key(e);
-    if (expand(cn.g, cn.parent)) return Status::Success;
-  }
-  return Status::NoPath;
-}
 
 // 3. Arrival direction (the last move of the diagonal-first segment from the parent) and the successor
 // directions of (x, y): natural plus forced, as a bit set over the eight directions (all eight at the start).
@@ -838,9 +799,11 @@ inline void Search<kTable>::relax(std::uint32_t qi, int x, int y, double ng) {
 }
 }  // namespace
 
-// One query on prepared buffers: a new search number, the search (Search<kTable>), the result. Not inlined into
-// plan() (as when it was one long body): with both instantiations inlined there, GCC's growth limits leave
-// relax() out of line again (+4-5 % instructions per online query).
+// One query on prepared buffers: a new search number, the search loop over Search<kTable>'s steps, the result.
+// The loop stays here, in the function that owns the Search object, and run() is not inlined into plan() (as
+// when it was one long body): GCC's growth limits then still inline expand() and the jumps into the loop,
+// whereas a separate loop function (or both run<> instantiations inside plan()) costs up to 5 % instructions
+// per query.
 template <bool kTable>
 GRIDNAV_JPS_NOINLINE void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& out) {
   // 1. New search number: stamps from earlier searches read as "unvisited".
@@ -854,8 +817,50 @@ GRIDNAV_JPS_NOINLINE void JpsPlanner::run(Cell2 start, Cell2 goal, PlanResult& o
   NodeState* const nodes0 = kTable ? &tcells_.data()->node : nodes_.data();
   Search<kTable> sr(nodes0, rows_.data(), cols_.data(), kTable ? tcells_.data()->jump : nullptr, rw_, cw_, pw_,
                     diag_cost_, start, goal, search_, heap_, stack_);
+  heap_.clear();
+  stack_.clear();
+  sr.node(sr.s).g = 0.0;
+  sr.node(sr.s).stamp = sr.open_stamp;
+  sr.node(sr.s).parent = sr.s;
+  heap_push(heap_, {sr.s, g_key(0.0), sr.h(sr.sxp, sr.syp)});
+  const std::uint64_t max_exp = params_.max_expansions;
+  const double tlimit = params_.time_limit_s;
+  // The clock only with a time limit (a short query costs about as much as two clock reads).
+  const auto t0 = tlimit > 0.0 ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
   std::uint64_t expansions = 0;
-  out.status = sr.search(params_.max_expansions, params_.time_limit_s, expansions);
+  out.status = Status::NoPath;  // unless the goal is reached or a budget runs out before the open list does
+  // 2. Pop the best entry, skip closed (stale) ones, check budgets, expand. The next entry is the better of the
+  // stack's top and the heap's top, so the order is exactly the heap's (AStarPlanner's stack, round 2 of
+  // docs/performance.md): successors with the parent's f and a larger g skip the heap's sifts.
+  while (!heap_.empty() || !stack_.empty()) {
+    HeapEntry e;
+    if (!stack_.empty() && (heap_.empty() || heap_key(stack_.back()) < heap_key(heap_.front()))) {
+      e = stack_.back();
+      stack_.pop_back();
+    } else {
+      e = heap_pop(heap_);
+    }
+    NodeState& cn = sr.node(e.index);
+    if (cn.stamp == sr.closed_stamp) continue;
+    cn.stamp = sr.closed_stamp;
+    if (e.index == sr.t) {  // only when start == goal (otherwise the goal is found during an expansion)
+      out.status = Status::Success;
+      break;
+    }
+    if ((max_exp != 0 && expansions >= max_exp) ||
+        (tlimit > 0.0 && (expansions & 63u) == 63u &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > tlimit)) {
+      out.status = Status::BudgetExceeded;
+      break;
+    }
+    ++expansions;
+    sr.cur = e.index;
+    sr.bound = heap_key(e);
+    if (sr.expand(cn.g, cn.parent)) {
+      out.status = Status::Success;
+      break;
+    }
+  }
   write_result(start, goal, expansions, nodes0, kNodeStride<kTable>, sr.s, sr.t, out);
 }
 
