@@ -43,10 +43,10 @@ namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kPi = 3.14159265358979323846;
 
-// Directions: 0 E, 1 W, 2 S (y + 1), 3 N (y - 1), 4 SE, 5 SW, 6 NE, 7 NW; 8 = none (the start).
+// Directions: 0 E, 1 W, 2 S (y + 1), 3 N (y - 1), 4 SE, 5 SW, 6 NE, 7 NW (the start has no arrival direction:
+// all eight are its successors).
 constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-constexpr int kNone = 8;
 // Horizontal / vertical component of a diagonal direction.
 constexpr int kHori[8] = {0, 1, 0, 0, 0, 1, 0, 1};
 constexpr int kVert[8] = {0, 0, 2, 3, 2, 2, 3, 3};
