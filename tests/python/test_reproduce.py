@@ -393,3 +393,14 @@ def test_done_when_runs_on_the_report_maps():
     blocks = dwa_density.run(n_maps=1, densities=(0.5,), n_obstacles=0, methods=("dwa",), max_time_s=1.0,
                              family="blocks")
     assert blocks[0.5]["draws"] == density_map(0.5, 0, "blocks").draws
+
+
+def test_static_paragraph_states_the_turning_claim_against_plain_dwa_and_the_paper():
+    from gridnav.experiments.dwa_static import _turns_sentence
+
+    s = _turns_sentence({"turns": 7.0}, {"turns": 7.0})
+    assert "matches the paper's 7" in s and "does not hold here (7.00 vs 7.00" in s
+    s = _turns_sentence({"turns": 5.0}, {"turns": 9.0})
+    assert "fewer than the paper's 7" in s and "holds here (5.00 vs 9.00" in s
+    assert "more than the paper's 7" in _turns_sentence({"turns": 19.0}, None)
+    assert "n/a" in _turns_sentence({"turns": float("nan")}, {"turns": 3.0})

@@ -12,6 +12,8 @@ import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
+import numpy as np
+
 from ..reproduce import Experiment, Figure, Section, Table, fmt
 from ..scenes import load_dwa_static
 from .common import HHO_PARAMS, Entry, by_entry, claim, label, nanmean, run_entry, success_pct
@@ -68,7 +70,23 @@ def _claims_paragraph(odwa: Dict[str, Any], hho: Dict[str, Any], pdwa: Optional[
         f"nodes ({cmp('search_nodes')}; paper 39 vs 57), fewer path nodes ({cmp('path_nodes')}; paper 21 vs 32), "
         f"less time ({cmp('time_s')}; paper 1.92 vs 3.25 s). Optimised DWA reached the goal "
         f"{'without' if odwa['success_pct'] == 100 else 'NOT without'} collision; plain DWA "
-        f"{fmt(pdwa['length_m']) if pdwa else 'n/a'} m with {fmt(pdwa['turns']) if pdwa else 'n/a'} turns. ")
+        f"{fmt(pdwa['length_m']) if pdwa else 'n/a'} m with {fmt(pdwa['turns']) if pdwa else 'n/a'} turns. "
+        f"{_turns_sentence(odwa, pdwa)} ")
+
+
+def _turns_sentence(odwa: Dict[str, Any], pdwa: Optional[Dict[str, Any]]) -> str:
+    """The turning claim, plainly: the optimised DWA's turning episodes against the paper's 7 and plain DWA's."""
+    t = odwa["turns"]
+    if not np.isfinite(t):
+        return "Turning episodes of the optimised DWA: n/a."
+    paper = "matches the paper's 7" if round(t) == 7 else ("fewer than the paper's 7" if t < 7 else
+                                                           "more than the paper's 7")
+    if pdwa is None or not np.isfinite(pdwa["turns"]):
+        return f"The optimised DWA makes {fmt(t)} turning episodes ({paper})."
+    p = pdwa["turns"]
+    verdict = "holds" if t < p else "does not hold"
+    return (f"The optimised DWA makes {fmt(t)} turning episodes ({paper}); the paper's claim that it turns less "
+            f"than the plain DWA {verdict} here ({fmt(t)} vs {fmt(p)}; docs/dwa.md \"Smooth driving\").")
 
 
 def _definitions_paragraph() -> str:
