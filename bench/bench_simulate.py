@@ -327,6 +327,12 @@ def main(argv=None) -> None:
         reason_py, traj_py = python_simulate(grid, start, goal, method=method, **kw)
         r = gridnav.simulate(grid, start, goal, method=method, nav_config=AS_BEFORE, record_obstacles=False, **kw)
         same = traj_py.shape == r.trajectory.shape and np.array_equal(traj_py, r.trajectory)
+        if not same and reason_py == r.reason:
+            # The same poses until one loop stops: the Python loop tests "stuck" after the motion, the Navigator
+            # at the next cycle, so a run that ends stuck can be one pose longer in Python.
+            n = min(len(traj_py), len(r.trajectory))
+            if abs(len(traj_py) - len(r.trajectory)) <= 1 and np.array_equal(traj_py[:n], r.trajectory[:n]):
+                same = "yes, until the stop (one step apart)"
         t_py, t_c = [], []
         for _ in range(a.repeat):  # interleaved
             t = time.perf_counter()
@@ -348,7 +354,7 @@ def main(argv=None) -> None:
             "| scene | steps | reason (Python / C++) | same trajectory | Python loop ms | gridnav.simulate ms | ratio |",
             "|---|---:|---|---|---:|---:|---:|"]
     for name, n, rp, rc, same, mp, mc, ratio in rows:
-        body.append(f"| {name} | {n} | {rp} / {rc} | {'yes' if same else 'no'} | {mp * 1e3:.0f} | {mc * 1e3:.0f} | "
+        body.append(f"| {name} | {n} | {rp} / {rc} | {same if isinstance(same, str) else ('yes' if same else 'no')} | {mp * 1e3:.0f} | {mc * 1e3:.0f} | "
                     f"{ratio:.1f}x |")
     # Where a run's time goes: the navigator + world per step (a 1 x 1-sample DWA) against the full DWA step.
     from gridnav.scenes import load_dwa_static
@@ -362,9 +368,9 @@ def main(argv=None) -> None:
                                  record_obstacles=False, obstacles=np.asarray(sc.moving_obstacles, float))
             ts.append(r.compute_time_s / (len(r.trajectory) - 1))
         per[label] = statistics.median(ts)
-    print(f"per step: navigator + world {per['1x1'] * 1e3:.4f} ms, with the 20 x 20 DWA {per['full'] * 1e3:.4f} ms")
+    print(f"per step: navigator + world {per['1x1'] * 1e3:.4f} ms, with the default DWA ({DWAConfig().v_samples} x {DWAConfig().w_samples} samples) {per['full'] * 1e3:.4f} ms")
     body += ["", f"Where the time of a run goes (static scene with its 3 discs, 300 steps, median of {a.repeat}): "
-             f"one Navigator::step with the 400-sample optimised DWA {per['full'] * 1e3:.3f} ms, with a 1 x 1-sample "
+             f"one Navigator::step with the default optimised DWA ({DWAConfig().v_samples} x {DWAConfig().w_samples} samples) {per['full'] * 1e3:.3f} ms, with a 1 x 1-sample "
              f"DWA {per['1x1'] * 1e3:.4f} ms: the navigator's own work (sensing update, blocked-path test, progress "
              f"and oscillation checks, bounce images) and the world model are "
              f"{100 * per['1x1'] / per['full']:.1f} % of a step; the DWA step is the rest.",
