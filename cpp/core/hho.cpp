@@ -543,6 +543,7 @@ void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   out.expansions = 0;
   out.metrics = PathMetrics{};
   out.message.clear();
+  out.set_geometry(grid);  // length_m() and world conversions use the grid planned on
   history_.clear();
   best_.clear();
   guide_.clear();

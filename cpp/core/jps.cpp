@@ -898,6 +898,7 @@ void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   out.metrics = PathMetrics{};
   out.message.clear();
   out.status = Status::NoPath;
+  out.set_geometry(grid);  // length_m() and world conversions use the grid planned on
   jump_points_.clear();
   auto finish = [&]() {
     if (out.status != Status::Success) out.path.clear();

@@ -519,3 +519,26 @@ TEST(Navigator, BounceImagesFollowTheWorldsOwnRule) {
     w.move_discs(dt);
   }
 }
+
+TEST(PlanResultGeometry, EveryGridPlannerRecordsTheGridItPlannedOn) {
+  // length_m() and the world conversions read the PlanResult's geometry: every planner must set it, also when
+  // the result object was used before on another grid (here a 1 m one).
+  Grid coarse(8, 8, 1.0);
+  Grid fine(40, 30, 0.05, Point2{-1.0, 2.0});
+  AStarPlanner astar;
+  JpsPlanner jps;
+  HhoPlanner hho;
+  PlanResult r;
+  for (int k = 0; k < 3; ++k) {
+    astar.plan(coarse, {0, 0}, {7, 7}, r);
+    ASSERT_DOUBLE_EQ(r.resolution_m, 1.0);
+    if (k == 0) jps.plan(fine, {1, 1}, {38, 27}, r);
+    if (k == 1) hho.plan(fine, {1, 1}, {38, 27}, r);
+    if (k == 2) astar.plan(fine, {1, 1}, {38, 27}, r);
+    ASSERT_EQ(r.status, Status::Success) << k;
+    EXPECT_DOUBLE_EQ(r.resolution_m, 0.05) << k;
+    EXPECT_DOUBLE_EQ(r.origin.x, -1.0) << k;
+    EXPECT_DOUBLE_EQ(r.origin.y, 2.0) << k;
+    EXPECT_NEAR(r.length_m(), r.metrics.length * 0.05, 1e-12) << k;
+  }
+}
