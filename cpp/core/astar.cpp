@@ -346,14 +346,7 @@ void AStarPlanner::plan(const Costmap& costmap, Cell2 start, Cell2 goal, PlanRes
 void AStarPlanner::plan_impl(const Grid& grid, const Costmap* costmap, Cell2 start, Cell2 goal, PlanResult& out,
                              const std::uint8_t* penalty_mask) {
   const auto t0 = std::chrono::steady_clock::now();
-  out.path.clear();
-  out.waypoints.clear();
-  out.cost = 0.0;
-  out.expansions = 0;
-  out.metrics = PathMetrics{};
-  out.message.clear();
-  out.status = Status::NoPath;
-  out.set_geometry(grid);
+  out.reset(grid);
   auto finish = [&]() {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };

@@ -536,14 +536,7 @@ PlanResult HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal) {
 
 void HhoPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  out.status = Status::NoPath;
-  out.path.clear();
-  out.waypoints.clear();
-  out.cost = 0.0;
-  out.expansions = 0;
-  out.metrics = PathMetrics{};
-  out.message.clear();
-  out.set_geometry(grid);  // length_m() and world conversions use the grid planned on
+  out.reset(grid);
   history_.clear();
   best_.clear();
   guide_.clear();

@@ -892,13 +892,7 @@ void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
   const auto t0 = std::chrono::steady_clock::now();
   // out.path keeps its old cells until the end (a successful query overwrites them without value-initialising
   // the cells again); every other outcome empties it.
-  out.waypoints.clear();
-  out.cost = 0.0;
-  out.expansions = 0;
-  out.metrics = PathMetrics{};
-  out.message.clear();
-  out.status = Status::NoPath;
-  out.set_geometry(grid);  // length_m() and world conversions use the grid planned on
+  out.reset(grid, /*clear_path=*/false);
   jump_points_.clear();
   auto finish = [&]() {
     if (out.status != Status::Success) out.path.clear();

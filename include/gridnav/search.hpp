@@ -106,6 +106,19 @@ struct PlanResult {
   bool found() const { return status == Status::Success; }
   /// Path length in metres (metrics.length * resolution_m).
   double length_m() const { return metrics.length * resolution_m; }
+  /// Starts a new query on `grid` (every planner's first step): status NoPath, no waypoints, cost, expansions,
+  /// metrics or message, the grid's geometry recorded. `path` is left to the planner: JpsPlanner overwrites the
+  /// old cells in place on success (and clears them otherwise), the others clear it here via clear_path.
+  void reset(const Grid& grid, bool clear_path = true) {
+    if (clear_path) path.clear();
+    waypoints.clear();
+    cost = 0.0;
+    expansions = 0;
+    metrics = PathMetrics{};
+    message.clear();
+    status = Status::NoPath;
+    set_geometry(grid);
+  }
   /// Records the geometry of `grid` (planners call it; length_m and world conversions use it).
   void set_geometry(const Grid& grid) {
     resolution_m = grid.resolution();
