@@ -426,6 +426,39 @@ TEST(Navigator, BackUpStopsBeforeACollision) {
   EXPECT_NE(out.state, NavState::Recovering);
 }
 
+TEST(Navigator, BackUpCountsItsBrakingDistance) {
+  // Backing up the full 0.3 m from 0.53 m in front of the border would end 3 cm short of contact, and braking
+  // from 0.15 m/s at a_v = 0.2 m/s^2 takes 5.6 cm more: the behaviour must count that and never touch the
+  // border (it used to end a few cm from a wall and slide into it while braking, tuning map 20114 at 30 %).
+  const Grid g = field_with_wall();
+  NavigatorConfig c = base_config();
+  c.recovery.sequence[0] = RecoveryKind::BackUp;
+  c.recovery.sequence[1] = RecoveryKind::None;
+  c.oscillation.enabled = false;
+  AStarGlobalPlanner planner("astar");
+  Navigator nav(c, &planner);
+  ASSERT_EQ(nav.set_map(g), Status::Success);
+  ASSERT_EQ(nav.set_goal(NavGoal{17.0, 3.0}), Status::Success);
+  const double x0 = c.dwa.robot_radius + c.recovery.backup_distance_m + 0.03;
+  NavOutput out;
+  int k = 0;
+  for (; k < 400 && !out.has(kNavRecoveryStarted); ++k) ASSERT_EQ(nav.step(at(x0, 3.0), &out), Status::Success);
+  ASSERT_EQ(out.recovery, RecoveryKind::BackUp);
+  UnicycleState s{x0, 3.0, 0.0, 0.0, 0.0};
+  double min_x = s.x;
+  // The recovery and the braking after it: the robot's centre never comes within its radius of the border.
+  for (int j = 0; j < 200 && (out.state == NavState::Recovering || std::fabs(s.v) > 1e-12); ++j) {
+    Pose2 p;
+    rollout(s, out.v, out.w, c.dwa.dt, 1, &p);
+    s = UnicycleState{p.x, p.y, p.theta, out.v, out.w};
+    min_x = std::min(min_x, s.x);
+    NavInput in;
+    in.state = s;
+    ASSERT_EQ(nav.step(in, &out), Status::Success);
+  }
+  EXPECT_GE(min_x, c.dwa.robot_radius);
+}
+
 TEST(Navigator, BadInputIsAStatus) {
   AStarGlobalPlanner planner("astar");
   Navigator nav(base_config(), &planner);
