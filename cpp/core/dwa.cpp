@@ -370,6 +370,7 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   if (static_cast<int>(bounds_.size()) < c.steps()) {
     bounds_.resize(static_cast<std::size_t>(c.steps()));
     open_.resize(static_cast<std::size_t>(c.steps()));
+    known_.resize(static_cast<std::size_t>(c.steps()));
   }
   field_ = ctx.field->data();
   grid_width_ = ctx.grid->width();
@@ -484,6 +485,11 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
   if (static_cast<int>(bounds_.size()) < t.size) {  // (tests only: prepare() sized them for the config)
     bounds_.resize(static_cast<std::size_t>(t.size));
     open_.resize(static_cast<std::size_t>(t.size));
+    known_.resize(static_cast<std::size_t>(t.size));
+  }
+  if (++stamp_ == 0) {  // (wrapped: no entry may look current)
+    for (KnownStatic& e : known_) e.stamp = 0;
+    stamp_ = 1;
   }
   StaticBounds* const bounds = bounds_.data();
   int* const open = open_.data();  // poses whose static clearance is still undecided (lo < hi), in order
@@ -562,6 +568,8 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
     } else {
       open[n_open++] = k;
     }
+    // (static_clearance() >= min(distance - radius, cap): a bound above the cap is one of the cap)
+    know(k, std::min(sb.lo, cap));
     if (sb.hi <= 0.0) {  // static contact (hi is exact wherever lo <= 0)
       // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
       if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
@@ -593,6 +601,7 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
   if (first < 0) return cap - ub;
   const double s_first = exact_static(bounds[open[first]], ub);  // min(S, ub): a lower bound of S in any case
   ub = std::min(ub, s_first);
+  if (s_first > known_[open[first]].lo) know(open[first], s_first);
   for (int dir = -1; dir <= 1; dir += 2) {
     double s_prev = s_first;
     int k_prev = open[first];
@@ -603,6 +612,7 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
       if (std::max(sb.lo, lip) >= ub) continue;
       s_prev = exact_static(sb, ub);
       k_prev = k;
+      if (s_prev > known_[k].lo) know(k, s_prev);
       if (s_prev < ub) ub = s_prev;
     }
   }
@@ -637,25 +647,57 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
   const double lip = std::fabs(t.v) + (discs ? disc_speed_max_ : 0.0);
   constexpr double kTol = 1e-6;   // m: a segment still undecided at this length counts as a contact
   constexpr int kBudget = 256;    // clearance evaluations per segment before it counts as a contact
+  // Lower bounds of the pose values suffice where they prove a segment clear (the test is monotone in fa and fb,
+  // also in floating point); only where they do not are the values computed, exactly as without the bounds, so
+  // the result is the same bit for bit. The bounds: what pose_score() knew (known_), else the previous pose's
+  // bound minus the step (chord <= arc, 1-Lipschitz), capped at the cap (static_clearance() >= min(d - r, cap)).
+  constexpr double kMargin = 1e-9;  // m: rounding of the bounds
+  const double cap = ctx_.config->clearance_cap, step = std::fabs(t.v) * t.dt;
   struct Piece { double ta, fa, tb, fb; };
   Piece stack[64];
-  double fa = discs ? std::min(now_static_, now_disc_) : now_static_;
-  if (k_end >= t.size) k_end = t.size - 1;
-  for (int k = 0; k <= k_end; ++k) {
+  // The value at pose k: static_clearance(), then the discs at the pose's time (*sb: the static one is lower).
+  auto value = [&](int k, double st, bool* sb) {
     const double tb = (k + 1) * t.dt;
-    bool sb = true;
-    double fb = static_clearance(t.poses[k].x, t.poses[k].y);
+    *sb = true;
+    double f = st;
     if (discs)
       for (const MovingDisc& d : near_) {
         const double c = std::hypot(d.x + d.vx * tb - t.poses[k].x, d.y + d.vy * tb - t.poses[k].y) - d.radius - radius_;
-        if (c < fb) {
-          fb = c;
-          sb = false;
+        if (c < f) {
+          f = c;
+          *sb = false;
         }
       }
+    return f;
+  };
+  double fa = discs ? std::min(now_static_, now_disc_) : now_static_;
+  bool fa_value = true;   // fa is the value (else a lower bound)
+  double s_lo = now_static_;  // lower bound of the static clearance at the previous pose
+  if (k_end >= t.size) k_end = t.size - 1;
+  const int n_known = static_cast<int>(known_.size());
+  for (int k = 0; k <= k_end; ++k) {
+    const double tb = (k + 1) * t.dt;
+    bool sb = true;
+    double lo = std::min(s_lo - step - kMargin, cap);
+    if (k < n_known && known_[static_cast<std::size_t>(k)].stamp == stamp_)
+      lo = std::max(lo, known_[static_cast<std::size_t>(k)].lo - kMargin);
+    const double fb_lo = value(k, lo, &sb);
+    if (fb_lo > 0.0 && ((fa_value && !(fa > 0.0)) || 0.5 * (fa + fb_lo - lip * t.dt) > 0.0)) {
+      fa = fb_lo;  // clear: go on with the lower bounds
+      fa_value = false;
+      s_lo = lo;
+      continue;
+    }
+    const double st = static_clearance(t.poses[k].x, t.poses[k].y);
+    const double fb = value(k, st, &sb);
+    s_lo = st;
     if (fb <= 0.0) {
       *is_static = sb;
       return k;
+    }
+    if (!fa_value) {  // the bounds did not prove the segment clear: the previous pose's value, as without them
+      bool sa = true;
+      fa = value(k - 1, static_clearance(t.poses[k - 1].x, t.poses[k - 1].y), &sa);
     }
     // (fa <= 0: the robot is in contact now, which no command changes; the segment is not held against it.)
     if (fa > 0.0 && !(0.5 * (fa + fb - lip * t.dt) > 0.0)) {
@@ -664,16 +706,16 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
       while (n > 0) {
         const Piece q = stack[--n];
         if (0.5 * (q.fa + q.fb - lip * (q.tb - q.ta)) > 0.0) continue;
-        bool st = true;
+        bool st2 = true;
         if (lip * (q.tb - q.ta) < kTol || ++evals > kBudget || n + 2 > 64) {
-          clearance_on_arc(t, 0.5 * (q.ta + q.tb), discs, &st);
-          *is_static = st;
+          clearance_on_arc(t, 0.5 * (q.ta + q.tb), discs, &st2);
+          *is_static = st2;
           return k;
         }
         const double tm = 0.5 * (q.ta + q.tb);
-        const double fm = clearance_on_arc(t, tm, discs, &st);
+        const double fm = clearance_on_arc(t, tm, discs, &st2);
         if (fm <= 0.0) {
-          *is_static = st;
+          *is_static = st2;
           return k;
         }
         stack[n++] = Piece{tm, fm, q.tb, q.fb};
@@ -681,6 +723,7 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
       }
     }
     fa = fb;
+    fa_value = true;
   }
   return -1;
 }

@@ -296,6 +296,17 @@ class ClearanceCritic : public TrajectoryCritic {
   std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
   std::vector<int> disc_next_;    // per near disc: next pose index whose clearance must be computed
   std::vector<StaticBounds> bounds_;  // per pose of the candidate being scored (sized in prepare)
+  // What pose_score() learnt of static_clearance() at pose k, for swept_contact(): a lower bound (m), valid for
+  // the candidate being scored when stamp == stamp_. (Only a bound, also where pose_score() had the value: the
+  // value swept_contact() needs is recomputed by the same code, which keeps its result independent of how the
+  // compiler rounds either call site.)
+  struct KnownStatic {
+    double lo = 0.0;
+    unsigned stamp = 0;
+  };
+  std::vector<KnownStatic> known_;  // per pose (sized with bounds_)
+  unsigned stamp_ = 0;              // incremented per pose_score()
+  void know(int k, double lo) { known_[static_cast<std::size_t>(k)] = KnownStatic{lo, stamp_}; }
   std::vector<int> open_;             // poses whose static clearance is still only bounded
 
   std::vector<double> near_speed_;    // |velocity| of each near disc, m/s
