@@ -370,7 +370,6 @@ bool ClearanceCritic::prepare(const CriticContext& ctx) {
   if (static_cast<int>(bounds_.size()) < c.steps()) {
     bounds_.resize(static_cast<std::size_t>(c.steps()));
     open_.resize(static_cast<std::size_t>(c.steps()));
-    known_.resize(static_cast<std::size_t>(c.steps()));
   }
   field_ = ctx.field->data();
   grid_width_ = ctx.grid->width();
@@ -485,12 +484,12 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
   if (static_cast<int>(bounds_.size()) < t.size) {  // (tests only: prepare() sized them for the config)
     bounds_.resize(static_cast<std::size_t>(t.size));
     open_.resize(static_cast<std::size_t>(t.size));
-    known_.resize(static_cast<std::size_t>(t.size));
   }
-  if (++stamp_ == 0) {  // (wrapped: no entry may look current)
-    for (KnownStatic& e : known_) e.stamp = 0;
+  if (++stamp_ == 0) {  // (wrapped: no pose may look evaluated)
+    for (StaticBounds& b : bounds_) b.stamp = 0;
     stamp_ = 1;
   }
+  const unsigned stamp = stamp_;
   StaticBounds* const bounds = bounds_.data();
   int* const open = open_.data();  // poses whose static clearance is still undecided (lo < hi), in order
   int n_open = 0;
@@ -546,6 +545,7 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
     }
     StaticBounds& sb = bounds[k];
     static_bounds(x, y, &sb);
+    sb.stamp = stamp;  // (sb.lo stays a lower bound of the distance - radius: swept_contact() reuses it)
     if (!sb.exact) {
       const double lip = s_last - (k - k_last) * step - kMargin;
       if (lip > sb.lo) sb.lo = lip;
@@ -568,8 +568,6 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
     } else {
       open[n_open++] = k;
     }
-    // (static_clearance() >= min(distance - radius, cap): a bound above the cap is one of the cap)
-    know(k, std::min(sb.lo, cap));
     if (sb.hi <= 0.0) {  // static contact (hi is exact wherever lo <= 0)
       // Travelled arc before the contact: the robot must be able to stop before it (Fox et al. 1997).
       if (std::fabs(t.v) * (k * t.dt) <= brake || k == 0) {
@@ -601,18 +599,18 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
   if (first < 0) return cap - ub;
   const double s_first = exact_static(bounds[open[first]], ub);  // min(S, ub): a lower bound of S in any case
   ub = std::min(ub, s_first);
-  if (s_first > known_[open[first]].lo) know(open[first], s_first);
+  if (s_first > bounds[open[first]].lo) bounds[open[first]].lo = s_first;  // (for swept_contact())
   for (int dir = -1; dir <= 1; dir += 2) {
     double s_prev = s_first;
     int k_prev = open[first];
     for (int i = first + dir; i >= 0 && i < n_open; i += dir) {
       const int k = open[i];
-      const StaticBounds& sb = bounds[k];
+      StaticBounds& sb = bounds[k];
       const double lip = s_prev - std::abs(k - k_prev) * step - kMargin;
       if (std::max(sb.lo, lip) >= ub) continue;
       s_prev = exact_static(sb, ub);
       k_prev = k;
-      if (s_prev > known_[k].lo) know(k, s_prev);
+      if (s_prev > sb.lo) sb.lo = s_prev;  // (for swept_contact(); this pose is not looked at again here)
       if (s_prev < ub) ub = s_prev;
     }
   }
@@ -649,8 +647,10 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
   constexpr int kBudget = 256;    // clearance evaluations per segment before it counts as a contact
   // Lower bounds of the pose values suffice where they prove a segment clear (the test is monotone in fa and fb,
   // also in floating point); only where they do not are the values computed, exactly as without the bounds, so
-  // the result is the same bit for bit. The bounds: what pose_score() knew (known_), else the previous pose's
-  // bound minus the step (chord <= arc, 1-Lipschitz), capped at the cap (static_clearance() >= min(d - r, cap)).
+  // the result is the same bit for bit (the values come from the same code; a value pose_score() had is only
+  // used as a bound, so nothing depends on two call sites rounding alike). The bounds: what pose_score() knew
+  // (bounds_), and the previous pose's bound minus the step (chord <= arc, 1-Lipschitz), capped at the cap
+  // (static_clearance() >= min(distance - radius, cap), and above the cap pose_score()'s lo need not bound it).
   constexpr double kMargin = 1e-9;  // m: rounding of the bounds
   const double cap = ctx_.config->clearance_cap, step = std::fabs(t.v) * t.dt;
   struct Piece { double ta, fa, tb, fb; };
@@ -674,13 +674,13 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
   bool fa_value = true;   // fa is the value (else a lower bound)
   double s_lo = now_static_;  // lower bound of the static clearance at the previous pose
   if (k_end >= t.size) k_end = t.size - 1;
-  const int n_known = static_cast<int>(known_.size());
+  const int n_known = static_cast<int>(bounds_.size());
   for (int k = 0; k <= k_end; ++k) {
     const double tb = (k + 1) * t.dt;
     bool sb = true;
     double lo = std::min(s_lo - step - kMargin, cap);
-    if (k < n_known && known_[static_cast<std::size_t>(k)].stamp == stamp_)
-      lo = std::max(lo, known_[static_cast<std::size_t>(k)].lo - kMargin);
+    if (k < n_known && bounds_[static_cast<std::size_t>(k)].stamp == stamp_)
+      lo = std::max(lo, std::min(bounds_[static_cast<std::size_t>(k)].lo, cap) - kMargin);
     const double fb_lo = value(k, lo, &sb);
     if (fb_lo > 0.0 && ((fa_value && !(fa > 0.0)) || 0.5 * (fa + fb_lo - lip * t.dt) > 0.0)) {
       fa = fb_lo;  // clear: go on with the lower bounds

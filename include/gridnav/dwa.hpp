@@ -261,7 +261,8 @@ class ClearanceCritic : public TrajectoryCritic {
   int braked_disc_contact(const TrajectoryView& t, int brake_step, double* clearance) const;
   /// First pose k <= k_end such that the arc between pose k - 1 (the robot's state for k = 0) and pose k touches
   /// the static map (and, with discs, a predicted disc), decided with the Lipschitz bound and bisection; -1 when
-  /// none. *is_static says which obstacle (the static one on ties).
+  /// none. *is_static says which obstacle (the static one on ties). Works from the last pose_score()'s lower
+  /// bounds where they prove a segment clear (the same result as from the exact values, which it computes elsewhere).
   int swept_contact(const TrajectoryView& t, int k_end, bool discs, bool* is_static) const;
  private:
   double pose_score(const TrajectoryView& t);  // the clearance cost decided at the rollout poses (see the class)
@@ -288,6 +289,9 @@ class ClearanceCritic : public TrajectoryCritic {
     double qx = 0.0, qy = 0.0;  ///< continuous cell coordinates of the pose
     double upper = 1e300;       ///< upper bound of the distance to the nearest blocked square, metres
     bool exact = false;         ///< lo == hi == static_clearance()
+    /// pose_score() evaluated this pose for the candidate of this stamp (== stamp_): then lo, capped at
+    /// clearance_cap, is a lower bound of static_clearance() there, which swept_contact() reuses.
+    unsigned stamp = 0;
   };
   void static_bounds(double x, double y, StaticBounds* b) const;
   /// min(static_clearance(), below) at the pose of b, exactly (the exact query's scan narrows with `below`).
@@ -296,17 +300,7 @@ class ClearanceCritic : public TrajectoryCritic {
   std::vector<MovingDisc> near_;  // discs that can reach the rollout's neighbourhood this cycle
   std::vector<int> disc_next_;    // per near disc: next pose index whose clearance must be computed
   std::vector<StaticBounds> bounds_;  // per pose of the candidate being scored (sized in prepare)
-  // What pose_score() learnt of static_clearance() at pose k, for swept_contact(): a lower bound (m), valid for
-  // the candidate being scored when stamp == stamp_. (Only a bound, also where pose_score() had the value: the
-  // value swept_contact() needs is recomputed by the same code, which keeps its result independent of how the
-  // compiler rounds either call site.)
-  struct KnownStatic {
-    double lo = 0.0;
-    unsigned stamp = 0;
-  };
-  std::vector<KnownStatic> known_;  // per pose (sized with bounds_)
-  unsigned stamp_ = 0;              // incremented per pose_score()
-  void know(int k, double lo) { known_[static_cast<std::size_t>(k)] = KnownStatic{lo, stamp_}; }
+  unsigned stamp_ = 0;  // per pose_score(): bounds_[k] describes the candidate being scored when its stamp is this
   std::vector<int> open_;             // poses whose static clearance is still only bounded
 
   std::vector<double> near_speed_;    // |velocity| of each near disc, m/s
