@@ -485,6 +485,11 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
     bounds_.resize(static_cast<std::size_t>(t.size));
     open_.resize(static_cast<std::size_t>(t.size));
   }
+  if (++stamp_ == 0) {  // (wrapped: no pose may look evaluated)
+    for (StaticBounds& b : bounds_) b.stamp = 0;
+    stamp_ = 1;
+  }
+  const unsigned stamp = stamp_;
   StaticBounds* const bounds = bounds_.data();
   int* const open = open_.data();  // poses whose static clearance is still undecided (lo < hi), in order
   int n_open = 0;
@@ -540,6 +545,7 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
     }
     StaticBounds& sb = bounds[k];
     static_bounds(x, y, &sb);
+    sb.stamp = stamp;  // (sb.lo stays a lower bound of the distance - radius: swept_contact() reuses it)
     if (!sb.exact) {
       const double lip = s_last - (k - k_last) * step - kMargin;
       if (lip > sb.lo) sb.lo = lip;
@@ -593,16 +599,18 @@ double ClearanceCritic::pose_score(const TrajectoryView& t) {
   if (first < 0) return cap - ub;
   const double s_first = exact_static(bounds[open[first]], ub);  // min(S, ub): a lower bound of S in any case
   ub = std::min(ub, s_first);
+  if (s_first > bounds[open[first]].lo) bounds[open[first]].lo = s_first;  // (for swept_contact())
   for (int dir = -1; dir <= 1; dir += 2) {
     double s_prev = s_first;
     int k_prev = open[first];
     for (int i = first + dir; i >= 0 && i < n_open; i += dir) {
       const int k = open[i];
-      const StaticBounds& sb = bounds[k];
+      StaticBounds& sb = bounds[k];
       const double lip = s_prev - std::abs(k - k_prev) * step - kMargin;
       if (std::max(sb.lo, lip) >= ub) continue;
       s_prev = exact_static(sb, ub);
       k_prev = k;
+      if (s_prev > sb.lo) sb.lo = s_prev;  // (for swept_contact(); this pose is not looked at again here)
       if (s_prev < ub) ub = s_prev;
     }
   }
@@ -637,25 +645,59 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
   const double lip = std::fabs(t.v) + (discs ? disc_speed_max_ : 0.0);
   constexpr double kTol = 1e-6;   // m: a segment still undecided at this length counts as a contact
   constexpr int kBudget = 256;    // clearance evaluations per segment before it counts as a contact
+  // Lower bounds of the pose values suffice where they prove a segment clear (the test is monotone in fa and fb,
+  // also in floating point); only where they do not are the values computed, exactly as without the bounds, so
+  // the result is the same bit for bit (the values come from the same code; a value pose_score() had is only
+  // used as a bound, so nothing depends on two call sites rounding alike). The bounds: what pose_score() knew
+  // (bounds_), and the previous pose's bound minus the step (chord <= arc, 1-Lipschitz), capped at the cap
+  // (static_clearance() >= min(distance - radius, cap), and above the cap pose_score()'s lo need not bound it).
+  constexpr double kMargin = 1e-9;  // m: rounding of the bounds
+  const double cap = ctx_.config->clearance_cap, step = std::fabs(t.v) * t.dt;
   struct Piece { double ta, fa, tb, fb; };
   Piece stack[64];
-  double fa = discs ? std::min(now_static_, now_disc_) : now_static_;
-  if (k_end >= t.size) k_end = t.size - 1;
-  for (int k = 0; k <= k_end; ++k) {
+  // The value at pose k: static_clearance(), then the discs at the pose's time (*sb: the static one is lower).
+  auto value = [&](int k, double st, bool* sb) {
     const double tb = (k + 1) * t.dt;
-    bool sb = true;
-    double fb = static_clearance(t.poses[k].x, t.poses[k].y);
+    *sb = true;
+    double f = st;
     if (discs)
       for (const MovingDisc& d : near_) {
         const double c = std::hypot(d.x + d.vx * tb - t.poses[k].x, d.y + d.vy * tb - t.poses[k].y) - d.radius - radius_;
-        if (c < fb) {
-          fb = c;
-          sb = false;
+        if (c < f) {
+          f = c;
+          *sb = false;
         }
       }
+    return f;
+  };
+  double fa = discs ? std::min(now_static_, now_disc_) : now_static_;
+  bool fa_value = true;   // fa is the value (else a lower bound)
+  double s_lo = now_static_;  // lower bound of the static clearance at the previous pose
+  if (k_end >= t.size) k_end = t.size - 1;
+  const int n_known = static_cast<int>(bounds_.size());
+  for (int k = 0; k <= k_end; ++k) {
+    const double tb = (k + 1) * t.dt;
+    bool sb = true;
+    double lo = std::min(s_lo - step - kMargin, cap);
+    if (k < n_known && bounds_[static_cast<std::size_t>(k)].stamp == stamp_)
+      lo = std::max(lo, std::min(bounds_[static_cast<std::size_t>(k)].lo, cap) - kMargin);
+    const double fb_lo = value(k, lo, &sb);
+    if (fb_lo > 0.0 && ((fa_value && !(fa > 0.0)) || 0.5 * (fa + fb_lo - lip * t.dt) > 0.0)) {
+      fa = fb_lo;  // clear: go on with the lower bounds
+      fa_value = false;
+      s_lo = lo;
+      continue;
+    }
+    const double st = static_clearance(t.poses[k].x, t.poses[k].y);
+    const double fb = value(k, st, &sb);
+    s_lo = st;
     if (fb <= 0.0) {
       *is_static = sb;
       return k;
+    }
+    if (!fa_value) {  // the bounds did not prove the segment clear: the previous pose's value, as without them
+      bool sa = true;
+      fa = value(k - 1, static_clearance(t.poses[k - 1].x, t.poses[k - 1].y), &sa);
     }
     // (fa <= 0: the robot is in contact now, which no command changes; the segment is not held against it.)
     if (fa > 0.0 && !(0.5 * (fa + fb - lip * t.dt) > 0.0)) {
@@ -664,16 +706,16 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
       while (n > 0) {
         const Piece q = stack[--n];
         if (0.5 * (q.fa + q.fb - lip * (q.tb - q.ta)) > 0.0) continue;
-        bool st = true;
+        bool st2 = true;
         if (lip * (q.tb - q.ta) < kTol || ++evals > kBudget || n + 2 > 64) {
-          clearance_on_arc(t, 0.5 * (q.ta + q.tb), discs, &st);
-          *is_static = st;
+          clearance_on_arc(t, 0.5 * (q.ta + q.tb), discs, &st2);
+          *is_static = st2;
           return k;
         }
         const double tm = 0.5 * (q.ta + q.tb);
-        const double fm = clearance_on_arc(t, tm, discs, &st);
+        const double fm = clearance_on_arc(t, tm, discs, &st2);
         if (fm <= 0.0) {
-          *is_static = st;
+          *is_static = st2;
           return k;
         }
         stack[n++] = Piece{tm, fm, q.tb, q.fb};
@@ -681,6 +723,7 @@ int ClearanceCritic::swept_contact(const TrajectoryView& t, int k_end, bool disc
       }
     }
     fa = fb;
+    fa_value = true;
   }
   return -1;
 }
