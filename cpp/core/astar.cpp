@@ -8,6 +8,7 @@
 
 #include "gridnav/search.hpp"
 #include "bits.hpp"
+#include "query_checks.hpp"
 #include "segment_box.hpp"
 
 #ifndef GRIDNAV_HEAP_ARITY
@@ -26,6 +27,8 @@ constexpr std::uint32_t kInStack = ~std::uint32_t{0};  // pos_: the node's entry
 using detail::lowest_bit;
 
 using detail::segment_meets_box;
+using detail::check_endpoint;
+using detail::fail;
 
 struct ZeroH {
   double operator()(int, int) const { return 0.0; }
@@ -297,41 +300,6 @@ PlanResult AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, const s
   return r;
 }
 
-namespace {
-void fail(PlanResult& out, Status s, const char* fmt, int a, int b, int c, int d) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
-  out.status = s;
-  out.message = buf;
-}
-
-bool check_endpoint(const Grid& grid, const Costmap* costmap, Cell2 c, bool unknown_free, PlanResult& out, Status s,
-                    Status inscribed, const char* what) {
-  char fmt[200];
-  if (!grid.in_bounds(c.x, c.y)) {
-    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is outside the %%d x %%d grid", what);
-    fail(out, s, fmt, c.x, c.y, grid.width(), grid.height());
-    return false;
-  }
-  if (costmap != nullptr && costmap->cost(c.x, c.y) == kCostInscribed) {
-    // Its own status: the cell is free, but the robot's disc there would cover an obstacle cell's centre.
-    std::snprintf(fmt, sizeof fmt,
-                  "%s (%%d, %%d) is in inscribed space: %%d mm from the nearest obstacle cell, within the robot "
-                  "radius of %%d mm",
-                  what);
-    fail(out, inscribed, fmt, c.x, c.y, static_cast<int>(std::lround(costmap->distance(c.x, c.y) * 1e3)),
-         static_cast<int>(std::lround(costmap->params().robot_radius_m * 1e3)));
-    return false;
-  }
-  if (!grid.is_free(c.x, c.y, unknown_free)) {
-    const bool unk = grid.at(c.x, c.y) == kUnknown;
-    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is on %s cell%%.0d%%.0d", what, unk ? "an unknown" : "a blocked");
-    fail(out, s, fmt, c.x, c.y, 0, 0);
-    return false;
-  }
-  return true;
-}
-}  // namespace
 
 void AStarPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out,
                         const std::uint8_t* penalty_mask) {

@@ -30,6 +30,7 @@
 #include <type_traits>
 
 #include "gridnav/jps.hpp"
+#include "query_checks.hpp"
 
 #if defined(__GNUC__) || defined(__clang__)
 #define GRIDNAV_JPS_NOINLINE __attribute__((noinline))
@@ -247,29 +248,8 @@ struct FastDiv {
   std::uint64_t c_;
 };
 
-void fail(PlanResult& out, Status s, const char* fmt, int a, int b, int c, int d) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
-  out.status = s;
-  out.message = buf;
-}
-
-// The same checks and messages as AStarPlanner's.
-bool check_endpoint(const Grid& grid, Cell2 c, bool unknown_free, PlanResult& out, Status s, const char* what) {
-  char fmt[160];
-  if (!grid.in_bounds(c.x, c.y)) {
-    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is outside the %%d x %%d grid", what);
-    fail(out, s, fmt, c.x, c.y, grid.width(), grid.height());
-    return false;
-  }
-  if (!grid.is_free(c.x, c.y, unknown_free)) {
-    const bool unk = grid.at(c.x, c.y) == kUnknown;
-    std::snprintf(fmt, sizeof fmt, "%s (%%d, %%d) is on %s cell%%.0d%%.0d", what, unk ? "an unknown" : "a blocked");
-    fail(out, s, fmt, c.x, c.y, 0, 0);
-    return false;
-  }
-  return true;
-}
+using detail::check_endpoint;
+using detail::fail;
 
 }  // namespace
 
@@ -907,8 +887,8 @@ void JpsPlanner::plan(const Grid& grid, Cell2 start, Cell2 goal, PlanResult& out
     fail(out, Status::InvalidStart, "the grid is empty (%d x %d)%.0d%.0d", grid.width(), grid.height(), 0, 0);
     return finish();
   }
-  if (!check_endpoint(grid, start, params_.unknown_is_free, out, Status::InvalidStart, "start")) return finish();
-  if (!check_endpoint(grid, goal, params_.unknown_is_free, out, Status::InvalidGoal, "goal")) return finish();
+  if (!check_endpoint(grid, nullptr, start, params_.unknown_is_free, out, Status::InvalidStart, Status::InvalidStart, "start")) return finish();
+  if (!check_endpoint(grid, nullptr, goal, params_.unknown_is_free, out, Status::InvalidGoal, Status::InvalidGoal, "goal")) return finish();
   if (!fits(grid)) {
     fail(out, Status::InvalidArgument, "the %d x %d grid is too large for JpsPlanner (2^31 padded cells at most)%.0d%.0d",
          grid.width(), grid.height(), 0, 0);
