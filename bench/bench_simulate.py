@@ -21,9 +21,9 @@ import numpy as np
 
 import gridnav
 from gridnav import _core, registry
-from gridnav.dwa import DWA, DWAConfig, check_obstacles
+from gridnav.dwa import DWA, DWAConfig
 from gridnav.planners import AStar
-from gridnav.simulate import _parse_new_obstacles, random_obstacles
+from gridnav.simulate import _checked_config, _parse_new_obstacles, initial_discs
 from gridnav._validate import check_grid, check_int, check_point, check_real
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -169,22 +169,14 @@ def python_simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "opti
     sensor_range_m = check_real(sensor_range_m, "sensor_range_m", minimum=0.0)
     inflation_m = check_real(inflation_m, "inflation_m", minimum=0.0)
     stuck_time_s = check_real(stuck_time_s, "stuck_time_s", minimum=0.0, strict=True)
-    if config is None:
-        config = DWAConfig()
-    if not isinstance(config, DWAConfig):
-        raise TypeError(f"config must be a gridnav.DWAConfig, got {type(config).__name__}")
+    config = _checked_config(config)
     if global_planner is not None and not callable(getattr(global_planner, "plan", None)):
         raise TypeError(f"global_planner must have a plan(grid, start, goal) method, got {type(global_planner).__name__}")
     for name, (px, py) in (("start", (sx, sy)), ("goal", (gx, gy))):
         c = grid.world_to_cell(px, py)
         if not grid.in_bounds(*c):
             raise ValueError(f"{name} ({px!r}, {py!r}) is outside the grid")
-    rng = np.random.default_rng(seed)
-    if isinstance(obstacles, (int, np.integer)) and not isinstance(obstacles, (bool, np.bool_)):
-        discs = random_obstacles(grid, int(obstacles), rng, keep_away=((sx, sy), (gx, gy)))
-    else:
-        discs = check_obstacles(obstacles)
-        discs = np.zeros((0, 5)) if discs is None else discs.copy()
+    discs = initial_discs(grid, obstacles, seed, keep_away=((sx, sy), (gx, gy)))
     new_cells = _parse_new_obstacles(new_obstacles, grid)
 
     truth = grid.copy()

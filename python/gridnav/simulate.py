@@ -168,12 +168,7 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
         c = grid.world_to_cell(px, py)
         if not grid.in_bounds(*c):
             raise ValueError(f"{name} ({px!r}, {py!r}) is outside the grid")
-    rng = np.random.default_rng(seed)
-    if isinstance(obstacles, (int, np.integer)) and not isinstance(obstacles, (bool, np.bool_)):
-        discs = random_obstacles(grid, int(obstacles), rng, keep_away=((sx, sy), (gx, gy)))
-    else:
-        discs = check_obstacles(obstacles)
-        discs = np.zeros((0, 5)) if discs is None else discs.copy()
+    discs = initial_discs(grid, obstacles, seed, keep_away=((sx, sy), (gx, gy)))
     new_cells = _parse_new_obstacles(new_obstacles, grid)
 
     if global_planner is not None:
@@ -185,6 +180,15 @@ def simulate(grid: _core.Grid, start: Any, goal: Any, method: str = "optimized-d
                                     core_planner(planner), name, sensor_range_m, max_time_s,
                                     bool(record_obstacles), callback)
     return _result(out, method, config.dt, turn_rate_threshold, record_obstacles, new_cells)
+
+
+def initial_discs(grid: _core.Grid, obstacles: Any, seed: int, keep_away: tuple = ()) -> np.ndarray:
+    """The run's moving discs (M, 5), a copy: `obstacles` as given (None, an (M, 5) array), or an int M: that many
+    random discs drawn with `seed` (random_obstacles, away from the points of keep_away)."""
+    if isinstance(obstacles, (int, np.integer)) and not isinstance(obstacles, (bool, np.bool_)):
+        return random_obstacles(grid, int(obstacles), np.random.default_rng(seed), keep_away=keep_away)
+    discs = check_obstacles(obstacles)
+    return np.zeros((0, 5)) if discs is None else discs.copy()
 
 
 def _checked_config(config: Optional[DWAConfig]) -> DWAConfig:
