@@ -752,7 +752,7 @@ Status Navigator::step(const NavInput& in, NavOutput* out) {
   const bool no_progress = !progress_ok(s);
   const bool osc = oscillating(s);
   if (no_progress || osc) {
-    out->events |= (no_progress ? kNavNoProgress : 0u) | (osc ? kNavOscillation : 0u);
+    out->events |= (no_progress ? std::uint32_t{kNavNoProgress} : 0u) | (osc ? std::uint32_t{kNavOscillation} : 0u);
     if (recoveries_ >= config_.recovery.max_recoveries || config_.recovery.sequence[0] == RecoveryKind::None) {
       fail(last_replan_failed_ ? NavFailure::NoPath : NavFailure::Stuck, out);
       std::snprintf(message_, sizeof message_, "%s after %d recoveries (%s)",
