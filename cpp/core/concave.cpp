@@ -555,7 +555,8 @@ void ImprovedAStarPlanner::plan_impl(const Grid& grid, const Costmap* costmap, C
                                      PlanResult& out) {
   last_detect_s_ = 0.0;
   if (status_ != Status::Success) {
-    out = PlanResult{};
+    out.reset(grid);
+    out.time_s = 0.0;
     out.status = Status::InvalidArgument;
     out.message = "invalid improved-A* parameters (search params, window or shape library)";
     return;

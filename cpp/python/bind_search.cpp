@@ -87,8 +87,6 @@ void bind_search(py::module_& m) {
             return a;
           },
           "(N, 2) float64 path in world metres (cell centres), from the geometry of the grid planned on")
-      .def("_set_geometry", &PlanResult::set_geometry, py::arg("grid"),
-           "records the grid's resolution, origin and yaw (planners do; for length_m and path_world)")
       .def_property_readonly("nodes", [](const PlanResult& r) { return r.metrics.nodes; }, "path vertices")
       .def_property_readonly("turns", [](const PlanResult& r) { return r.metrics.turns; }, "heading changes")
       .def_property_readonly("turning_angle_deg", [](const PlanResult& r) { return r.metrics.turning_angle_deg; },

@@ -584,10 +584,6 @@ class PlanResult:
         ...
     def __repr__(self) -> str:
         ...
-    def _set_geometry(self, grid: Grid) -> None:
-        """
-        records the grid's resolution, origin and yaw (planners do; for length_m and path_world)
-        """
     @property
     def cost(self) -> float:
         """

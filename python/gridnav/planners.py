@@ -71,9 +71,7 @@ class GridPlanner:
         target = grid
         if isinstance(grid, _core.Costmap) and not self._cost_aware:
             target = grid.grid
-        r = self._planner.plan(target, sx, sy, gx, gy)
-        r._set_geometry(grid.grid if isinstance(grid, _core.Costmap) else grid)
-        return r
+        return self._planner.plan(target, sx, sy, gx, gy)  # the core records the grid's geometry in the result
 
 
 class AStar(GridPlanner):
