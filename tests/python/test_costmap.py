@@ -410,3 +410,17 @@ def test_cli_image_without_yaml(maps_dir, tmp_path, capsys):
     assert res["resolution"] == 0.05
     # the only passage is the gap at image row 5 = grid row 14
     assert [15, 14] in res["path"]
+
+
+def test_cli_shortcut_note_on_a_costmap_names_the_centre_rule(maps_dir, capsys):
+    # Planned with the robot radius, the path keeps it from obstacle cell centres (nav2's rule); measured to the
+    # cells' squares it can come up to half a cell closer, and the note must say that, not "plan with a radius".
+    m = str(maps_dir / "octomap/geb079.bt")
+    rc = cli.main(["plan", m, "--z-min", "0.3", "--z-max", "1.25", "--unknown", "unknown", "--world",
+                   "--start=-4.0,-0.8", "--goal", "27.72,1.16", "--robot-radius", "0.22", "--inflation-radius", "0.4",
+                   "--tolerance", "0.3", "--shortcut"])
+    out, _ = capsys.readouterr()
+    assert rc == 0 and "shortcut (clearance 0.22 m)" in out
+    assert "plan with --robot-radius" not in out
+    assert "note: the path keeps the robot radius from obstacle cell centres (nav2's inscribed rule)" in out
+    assert "0.04 m" in out  # half of geb079's 0.08 m cells

@@ -234,7 +234,13 @@ def _print(args, grid, costmap, result, start, goal, out, short) -> None:
         sc = out["shortcut"]
         print(f"  shortcut (clearance {sc['clearance_m']:g} m): length {sc['length_m']:.3f} m, {sc['nodes']} nodes, "
               f"{sc['turns']} turns")
-        if not sc["clearance_kept"]:
+        if not sc["clearance_kept"] and costmap is not None and sc["clearance_m"] <= costmap.robot_radius + 1e-12:
+            # The costmap keeps the radius from obstacle cell CENTRES (nav2's inscribed rule); the shortcut's
+            # clearance is measured to the cells' squares, up to half a cell less.
+            print(f"  note: the path keeps the robot radius from obstacle cell centres (nav2's inscribed rule) but "
+                  f"comes closer than {sc['clearance_m']:g} m to a cell's square (up to half a cell, "
+                  f"{grid.resolution / 2:g} m, less; docs/costmap.md)")
+        elif not sc["clearance_kept"]:
             print(f"  note: the planned path itself comes closer than {sc['clearance_m']:g} m to obstacles and a shortcut "
                   f"keeps at most the clearance the path had; plan with --robot-radius {sc['clearance_m']:g} (or more) "
                   f"for a path that keeps it")
